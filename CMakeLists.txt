@@ -1,0 +1,77 @@
+cmake_minimum_required(VERSION 3.22)
+project(lipwalk VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(LIPWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(LIPWALK_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
+option(LIPWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+if(LIPWALK_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mujoco REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+# Where the robot model and configurations live, so the binary finds them from any directory.
+set(LIPWALK_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+
+# The library: one static library per pipeline stage (src/<stage>/), linked in the order of the
+# pipeline so that a stage can only use the stages upstream of it. lipwalk_core is all of them.
+function(lipwalk_stage stage)
+  cmake_parse_arguments(ARG "" "" "DEPS" ${ARGN})
+  file(GLOB sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/src/${stage}/*.cc")
+  list(FILTER sources EXCLUDE REGEX ".*/main\\.cc$")
+  set(target lipwalk_${stage})
+  if(sources)
+    add_library(${target} STATIC ${sources})
+    set(scope PUBLIC)
+    target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  else()  # a header-only stage
+    add_library(${target} INTERFACE)
+    set(scope INTERFACE)
+  endif()
+  target_include_directories(${target} ${scope} "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  target_compile_definitions(${target} ${scope} EIGEN_MPL2_ONLY
+    LIPWALK_DATA_DIR="${LIPWALK_DATA_DIR}")
+  target_link_libraries(${target} ${scope} Eigen3::Eigen ${ARG_DEPS})
+endfunction()
+
+lipwalk_stage(common DEPS nlohmann_json::nlohmann_json)
+lipwalk_stage(lip DEPS lipwalk_common)
+lipwalk_stage(adaptation DEPS lipwalk_lip)
+lipwalk_stage(qp DEPS lipwalk_common)
+lipwalk_stage(robot DEPS lipwalk_common mujoco::mujoco)
+lipwalk_stage(trajectory DEPS lipwalk_common)
+lipwalk_stage(ik DEPS lipwalk_robot lipwalk_qp)
+lipwalk_stage(config DEPS lipwalk_common yaml-cpp)
+lipwalk_stage(control DEPS lipwalk_lip lipwalk_adaptation lipwalk_ik lipwalk_trajectory lipwalk_config)
+lipwalk_stage(sim DEPS lipwalk_control lipwalk_robot lipwalk_config)
+lipwalk_stage(app DEPS lipwalk_sim CLI11::CLI11)
+
+add_library(lipwalk_core INTERFACE)
+target_link_libraries(lipwalk_core INTERFACE lipwalk_app)
+
+add_executable(lipwalk src/app/main.cc)
+target_link_libraries(lipwalk PRIVATE lipwalk_core)
+target_compile_options(lipwalk PRIVATE -Wall -Wextra -Wpedantic)
+
+if(LIPWALK_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(LIPWALK_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

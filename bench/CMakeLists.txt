@@ -1,0 +1,7 @@
+find_package(benchmark REQUIRED)
+file(GLOB LIPWALK_BENCH_SOURCES CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc")
+foreach(source ${LIPWALK_BENCH_SOURCES})
+  get_filename_component(name ${source} NAME_WE)
+  add_executable(${name} ${source})
+  target_link_libraries(${name} PRIVATE lipwalk_core benchmark::benchmark benchmark::benchmark_main)
+endforeach()

@@ -1,0 +1,31 @@
+#!/usr/bin/env bash
+# Installs lipwalk's build and test dependencies from Debian 12's own archive (nothing else is
+# downloaded). Safe to run again: apt-get skips what is already installed.
+set -euo pipefail
+packages=(
+  build-essential cmake
+  libmujoco-dev            # MuJoCo 2.2.2: the simulator and our kinematics
+  libqhull-dev             # headers that MuJoCo's CMake package names in its include path
+  libeigen3-dev            # Eigen 3.4: fixed-size and dense linear algebra
+  libyaml-cpp-dev          # yaml-cpp: the one configuration file
+  libcli11-dev             # CLI11: subcommands and flags with typed validation
+  nlohmann-json3-dev       # nlohmann-json: JSON outputs of every subcommand
+  libgtest-dev             # GoogleTest: the test suite
+  libbenchmark-dev         # Google Benchmark: timing of the IK tick and the loop
+  libalglib-dev            # ALGLIB: independent QP oracle, tests only
+)
+if [ "${LIPWALK_EXTRA_PACKAGES:-}" != "" ]; then
+  # shellcheck disable=SC2206
+  packages+=(${LIPWALK_EXTRA_PACKAGES})
+fi
+sudo_cmd=()
+if [ "$(id -u)" -ne 0 ]; then sudo_cmd=(sudo); fi
+missing=()
+for p in "${packages[@]}"; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
+done
+if [ ${#missing[@]} -gt 0 ]; then
+  echo "lipwalk: installing Debian packages: ${missing[*]}" >&2
+  "${sudo_cmd[@]}" apt-get update -qq
+  DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" apt-get install -y -qq --no-install-recommends "${missing[@]}"
+fi

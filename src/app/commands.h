@@ -1,0 +1,11 @@
+#pragma once
+// Each subcommand of the `lipwalk` binary registers itself on the CLI11 app here. A command's
+// callback throws lipwalk::InputError for bad input; main() turns it into a message and exit 2.
+
+#include <CLI/CLI.hpp>
+
+namespace lipwalk::app {
+
+void RegisterLipCommands(CLI::App& app);    // `lip`, `template`   (cli_lip.cc)
+
+}  // namespace lipwalk::app

@@ -1,0 +1,96 @@
+#include "robot/kinematics.h"
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace lipwalk::robot {
+
+Kinematics::Kinematics(const RobotModel& model)
+    : model_(&model),
+      data_(model),
+      qpos_(Eigen::VectorXd::Zero(model.nq())),
+      qvel_(Eigen::VectorXd::Zero(model.nv())),
+      com_jacobian_(3, model.nv()),
+      site_linear_(3, model.nv()),
+      site_angular_(3, model.nv()),
+      site_jacobian_(6, model.nv()),
+      root_body_(model.torso_body()) {
+  data_.ResetToStand(model);
+  qpos_ = Eigen::Map<const Eigen::VectorXd>(data_.mj().qpos, model.nq());
+}
+
+void Kinematics::Update(const Eigen::Ref<const Eigen::VectorXd>& qpos,
+                        const Eigen::Ref<const Eigen::VectorXd>& qvel) {
+  const mjModel& m = model_->mj();
+  mjData& d = data_.mj();
+  qpos_ = qpos;
+  qvel_ = qvel;
+  Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = qpos;
+  Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = qvel;
+  mj_kinematics(&m, &d);
+  mj_comPos(&m, &d);
+  mj_comVel(&m, &d);
+  mj_subtreeVel(&m, &d);
+}
+
+Eigen::Vector3d Kinematics::com_position_W() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_.mj().subtree_com + 3 * root_body_);
+}
+
+Eigen::Vector3d Kinematics::com_velocity_W() const {
+  return Eigen::Map<const Eigen::Vector3d>(data_.mj().subtree_linvel + 3 * root_body_);
+}
+
+FramePose Kinematics::site_pose(int site_id) const {
+  FramePose pose;
+  pose.position_W = Eigen::Map<const Eigen::Vector3d>(data_.mj().site_xpos + 3 * site_id);
+  pose.rotation_W =
+      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_.mj().site_xmat +
+                                                                     9 * site_id);
+  return pose;
+}
+
+Eigen::Vector3d Kinematics::site_linear_velocity_W(int site_id) {
+  return site_jacobian_W(site_id).topRows<3>() * qvel_;
+}
+
+const Jacobian3& Kinematics::com_jacobian_W() {
+  mj_jacSubtreeCom(&model_->mj(), &data_.mj(), com_jacobian_.data(), root_body_);
+  return com_jacobian_;
+}
+
+const Jacobian6& Kinematics::site_jacobian_W(int site_id) {
+  mj_jacSite(&model_->mj(), &data_.mj(), site_linear_.data(), site_angular_.data(), site_id);
+  site_jacobian_.topRows<3>() = site_linear_;
+  site_jacobian_.bottomRows<3>() = site_angular_;
+  return site_jacobian_;
+}
+
+Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& point_W) const {
+  // subtree_angmom is about the subtree's CoM; shift it: L_p = L_c + m (c - p) x v_c.
+  const mjData& d = data_.mj();
+  const Eigen::Vector3d about_com =
+      Eigen::Map<const Eigen::Vector3d>(d.subtree_angmom + 3 * root_body_);
+  const double mass = model_->mj().body_subtreemass[root_body_];
+  return about_com + mass * (com_position_W() - point_W).cross(com_velocity_W());
+}
+
+Eigen::Vector3d QuaternionError(const Eigen::Quaterniond& current_W,
+                                const Eigen::Quaterniond& desired_W) {
+  // Both quaternions describe the same rotation with either sign; take the desired one in the
+  // hemisphere of the current one so the error is the short way round.
+  Eigen::Quaterniond desired = desired_W;
+  if (current_W.dot(desired) < 0.0) desired.coeffs() = -desired.coeffs();
+  const double eta = current_W.w();
+  const double eta_d = desired.w();
+  const Eigen::Vector3d eps = current_W.vec();
+  const Eigen::Vector3d eps_d = desired.vec();
+  return eta_d * eps - eta * eps_d + eps_d.cross(eps);
+}
+
+double YawOf(const Eigen::Matrix3d& rotation_W) {
+  return std::atan2(rotation_W(1, 0), rotation_W(0, 0));
+}
+
+}  // namespace lipwalk::robot

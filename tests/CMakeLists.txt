@@ -1,0 +1,32 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# ALGLIB is a test-only dependency: the independent oracle for our QP solver.
+find_package(ALGLIB REQUIRED)
+add_library(alglib_oracle INTERFACE)
+target_include_directories(alglib_oracle INTERFACE ${ALGLIB_INCLUDE_DIRS})
+target_link_libraries(alglib_oracle INTERFACE ${ALGLIB_LIB})
+
+# One test executable per pipeline stage: tests/<stage>/*_test.cc mirror src/<stage>/ and link
+# only that stage's library (and what it depends on).
+file(GLOB test_stages LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR}"
+  "${CMAKE_CURRENT_SOURCE_DIR}/*")
+foreach(stage ${test_stages})
+  if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${stage}")
+    file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cc")
+    if(stage_sources)
+      set(target test_${stage})
+      add_executable(${target} ${stage_sources})
+      target_link_libraries(${target} PRIVATE lipwalk_${stage} GTest::gtest GTest::gtest_main)
+      if(stage STREQUAL "qp")
+        target_link_libraries(${target} PRIVATE alglib_oracle)
+      endif()
+      if(stage STREQUAL "app")
+        # Command-line tests run the real binary.
+        add_dependencies(${target} lipwalk)
+        target_compile_definitions(${target} PRIVATE LIPWALK_BINARY="$<TARGET_FILE:lipwalk>")
+      endif()
+      gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
+    endif()
+  endif()
+endforeach()
