@@ -1,0 +1,375 @@
+#include "control/walking_controller.h"
+
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "common/error.h"
+
+namespace lipwalk::control {
+namespace {
+
+using robot::Side;
+
+lip::Side ToLipSide(Side side) { return side == Side::kLeft ? lip::Side::kLeft : lip::Side::kRight; }
+
+bool AllFinite(const Measurement& m) {
+  return m.joint_position_rad.allFinite() && m.joint_velocity_radps.allFinite() &&
+         m.imu_orientation_W.coeffs().allFinite() && m.imu_angular_velocity_B.allFinite() &&
+         m.base_position_W.allFinite() && m.base_linear_velocity_W.allFinite() &&
+         std::isfinite(m.time_s);
+}
+
+// Level, heading along +x of W (turning is not supported yet).
+Eigen::Quaterniond HeadingOrientation() { return Eigen::Quaterniond::Identity(); }
+
+}  // namespace
+
+WalkingController::WalkingController(const robot::RobotModel& model,
+                                     const WalkingSettings& settings, std::mt19937_64& rng)
+    : model_(&model),
+      settings_(settings),
+      lip_params_{settings.com_height_m, settings.step_time_s},
+      step_map_(lip::StepToStepMap(lip_params_)),
+      kinematics_(model),
+      ik_(model, settings.ik),
+      sagittal_regulator_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
+      frontal_regulator_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
+      qpos_(Eigen::VectorXd::Zero(model.nq())),
+      qvel_(Eigen::VectorXd::Zero(model.nv())),
+      qpos_reference_(Eigen::VectorXd::Zero(model.nq())),
+      sagittal_law_(lip::SagittalFootstepLaw::Make(lip_params_, 0.0)),
+      frontal_law_(lip::FrontalFootstepLaw::Make(lip_params_, 0.0, settings.step_width_m)) {
+  if (model.nu() != kActuatorCount) {
+    throw InputError("walking controller: the model has " + std::to_string(model.nu()) +
+                     " actuators, expected " + std::to_string(kActuatorCount));
+  }
+  sagittal_regulator_.hidden_this_step = adaptation::Hidden::Zero(settings.regulator.hidden_units);
+  sagittal_regulator_.hidden_last_step = sagittal_regulator_.hidden_this_step;
+  frontal_regulator_.hidden_this_step = sagittal_regulator_.hidden_this_step;
+  frontal_regulator_.hidden_last_step = sagittal_regulator_.hidden_this_step;
+  swing_.clearance_m = settings.swing_clearance_m;
+  swing_.landing_z_m = -settings.landing_depth_m;
+  swing_.duration_s = settings.step_time_s;
+}
+
+bool WalkingController::LoadMeasurement(const Measurement& m) {
+  if (!AllFinite(m)) return false;
+  measured_q_ = m.joint_position_rad;
+  measured_qdot_ = m.joint_velocity_radps;
+  qpos_.head<3>() = m.base_position_W;
+  const Eigen::Quaterniond q = m.imu_orientation_W.normalized();
+  qpos_(3) = q.w();
+  qpos_(4) = q.x();
+  qpos_(5) = q.y();
+  qpos_(6) = q.z();
+  qvel_.head<3>() = m.base_linear_velocity_W;
+  qvel_.segment<3>(3) = m.imu_angular_velocity_B;  // MuJoCo's free joint: body-frame rates
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const robot::JointIndex& joint = model_->actuated(a);
+    qpos_(joint.qpos_address) = m.joint_position_rad(a);
+    qvel_(joint.dof_address) = m.joint_velocity_radps(a);
+  }
+  foot_contact_[0] = m.foot_contact[0];
+  foot_contact_[1] = m.foot_contact[1];
+  kinematics_.Update(qpos_, qvel_);
+  return true;
+}
+
+const TorqueCommand& WalkingController::Step(const Measurement& measurement,
+                                             const WalkCommand& command) {
+  if (!LoadMeasurement(measurement)) {
+    // A measurement we cannot trust: hold the last torques for this tick, count it. The caller's
+    // fault monitor decides when too many in a row mean damping mode.
+    ++telemetry_.invalid_measurements;
+    return torque_;
+  }
+  if (telemetry_.mode == GaitMode::kDamping) {
+    for (int a = 0; a < kActuatorCount; ++a) {
+      torque_.torque_Nm(a) = -settings_.damping_mode_kd_Nms_per_rad * measured_qdot_(a);
+    }
+    return torque_;
+  }
+  if (!started_) {
+    started_ = true;
+    start_time_s_ = measurement.time_s;
+    // Standing: hold the CoM where it starts (aiming at the feet's midpoint rolls the feet).
+    stand_com_W_ = kinematics_.com_position_W();
+    qpos_reference_ = qpos_;
+    joint_reference_ = measured_q_;
+  }
+  time_s_ = measurement.time_s - start_time_s_;
+  UpdateCommand(command);
+
+  if (telemetry_.mode == GaitMode::kStanding && time_s_ >= settings_.stand_s) StartStepping();
+  if (telemetry_.mode == GaitMode::kStepping) {
+    telemetry_.time_in_step_s += settings_.control_dt_s;
+    time_since_touchdown_s_ += settings_.control_dt_s;
+    const double phase = telemetry_.time_in_step_s / settings_.step_time_s;
+    const Side swing = robot::Other(telemetry_.stance);
+    const bool contact = foot_contact_[static_cast<int>(swing)];
+    if ((contact && phase >= settings_.touchdown_min_phase) ||
+        phase >= settings_.late_touchdown_phase) {
+      if (!contact) ++telemetry_.late_touchdowns;
+      SwitchStance();
+    }
+    PlanStep();
+  }
+
+  ik::IkTargets targets;
+  FillIkTargets(&targets);
+  // The IK integrates the actuated joints from the reference (or the measurement); the floating
+  // base always from the measurement.
+  qpos_reference_ = qpos_;
+  if (settings_.reference_integration == ReferenceIntegration::kPreviousReference) {
+    for (int a = 0; a < kActuatorCount; ++a) {
+      qpos_reference_(model_->actuated(a).qpos_address) = joint_reference_(a);
+    }
+  }
+  last_ik_ = &ik_.Solve(kinematics_, targets, qpos_reference_);
+  if (last_ik_->status != qp::QpStatus::kSolved) ++telemetry_.qp_failures;
+  IntegrateReferences(last_ik_->qvel_desired, measured_q_);
+  ComputeTorques(last_ik_->qvel_desired, measured_q_, measured_qdot_);
+  return torque_;
+}
+
+void WalkingController::UpdateCommand(const WalkCommand& command) {
+  const double walk_start_s = settings_.stand_s + settings_.step_in_place_s;
+  WalkCommand wanted = time_s_ >= walk_start_s ? command : WalkCommand{};
+  const double max_change = settings_.command_acceleration_limit_mps2 * settings_.control_dt_s;
+  WalkCommand& applied = telemetry_.command_applied;
+  applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);
+  applied.vy_mps += std::clamp(wanted.vy_mps - applied.vy_mps, -max_change, max_change);
+}
+
+void WalkingController::StartStepping() {
+  telemetry_.mode = GaitMode::kStepping;
+  telemetry_.stance = Side::kLeft;
+  // Standing between the feet, the CoM is half a width from either foot with no velocity: the
+  // mid-step turning point of the P2 orbit. Start there, half-way through a left stance.
+  step_start_offset_s_ = 0.5 * settings_.step_time_s;
+  telemetry_.time_in_step_s = step_start_offset_s_;
+  time_since_touchdown_s_ = 1.0;  // the stance leg is already loaded: no Kd ramp
+  swing_target_frozen_ = false;
+  swing_.liftoff_W = kinematics_.site_pose(model_->sole_site(Side::kRight)).position_W;
+  swing_.duration_s = settings_.step_time_s - step_start_offset_s_;
+}
+
+Eigen::Vector2d WalkingController::LipVelocity() const {
+  const Eigen::Vector3d stance_W =
+      kinematics_.site_pose(model_->sole_site(telemetry_.stance)).position_W;
+  if (settings_.velocity_source == VelocitySource::kComVelocity) {
+    return kinematics_.com_velocity_W().head<2>();
+  }
+  // ALIP: L about the contact point = m z0 (v_x, v_y) rotated: L_y = m z v_x, L_x = -m z v_y.
+  const Eigen::Vector3d momentum_W = kinematics_.angular_momentum_about_W(stance_W);
+  const double scale = 1.0 / (model_->total_mass_kg() * settings_.com_height_m);
+  return Eigen::Vector2d(momentum_W.y() * scale, -momentum_W.x() * scale);
+}
+
+double WalkingController::Regulate(PlaneRegulator* regulator, bool enabled,
+                                   const Eigen::Vector2d& x_pre, double mirror) {
+  if (!enabled) return 0.0;
+  // The frontal plane is mirrored on left stances so that a left/right-symmetric mismatch is one
+  // constant correction to learn, not two of opposite sign.
+  adaptation::Input input;
+  input.x_pre = mirror * x_pre;
+  input.vd_x_mps = telemetry_.command_applied.vx_mps;
+  input.vd_y_mps = mirror * telemetry_.command_applied.vy_mps;
+  const adaptation::Output output = regulator->network.Evaluate(input);
+  regulator->hidden_this_step = output.hidden;
+  return mirror * output.phi_m;
+}
+
+void WalkingController::Learn(PlaneRegulator* regulator, const Eigen::Vector2d& error,
+                              double mirror) {
+  if (regulator->has_last_step) {
+    regulator->network.Learn(regulator->hidden_last_step, mirror * error, step_map_.B);
+  }
+  regulator->hidden_last_step = regulator->hidden_this_step;
+  regulator->has_last_step = true;
+}
+
+void WalkingController::SwitchStance() {
+  // The state now is the measured pre-impact state of the step that ends: its error is what the
+  // regulators learn from.
+  telemetry_.last_error_x = sagittal_law_.Error(telemetry_.lip_x);
+  telemetry_.last_error_y = frontal_law_.Error(telemetry_.lip_y, ToLipSide(telemetry_.stance));
+  const double mirror = telemetry_.stance == Side::kLeft ? -1.0 : 1.0;
+  if (settings_.adapt_sagittal) Learn(&sagittal_regulator_, telemetry_.last_error_x, 1.0);
+  if (settings_.adapt_frontal) Learn(&frontal_regulator_, telemetry_.last_error_y, mirror);
+
+  const Side old_swing = robot::Other(telemetry_.stance);
+  telemetry_.stance = old_swing;
+  ++telemetry_.steps;
+  telemetry_.time_in_step_s = 0.0;
+  step_start_offset_s_ = 0.0;
+  time_since_touchdown_s_ = 0.0;
+  swing_target_frozen_ = false;
+  const Side new_swing = robot::Other(telemetry_.stance);
+  swing_.liftoff_W = kinematics_.site_pose(model_->sole_site(new_swing)).position_W;
+  swing_.duration_s = settings_.step_time_s;
+  // The new swing ankle was limp: its reference restarts from where it is.
+  for (int j : {robot::kAnklePitch, robot::kAnkleRoll}) {
+    joint_reference_(model_->leg(new_swing, static_cast<robot::LegJoint>(j)).actuator_id) =
+        measured_q_(model_->leg(new_swing, static_cast<robot::LegJoint>(j)).actuator_id);
+  }
+}
+
+void WalkingController::PlanStep() {
+  const Side stance = telemetry_.stance;
+  const lip::Side lip_stance = ToLipSide(stance);
+  const Eigen::Vector3d stance_W = kinematics_.site_pose(model_->sole_site(stance)).position_W;
+  telemetry_.stance_foot_W = stance_W;
+  const Eigen::Vector3d com_rel = kinematics_.com_position_W() - stance_W;
+  const Eigen::Vector2d velocity = LipVelocity();
+  telemetry_.lip_x = Eigen::Vector2d(com_rel.x(), velocity.x());
+  telemetry_.lip_y = Eigen::Vector2d(com_rel.y(), velocity.y());
+  telemetry_.x_pre = lip::PredictPreImpact(lip_params_, telemetry_.lip_x, telemetry_.time_in_step_s);
+  telemetry_.y_pre = lip::PredictPreImpact(lip_params_, telemetry_.lip_y, telemetry_.time_in_step_s);
+
+  const WalkCommand& command = telemetry_.command_applied;
+  sagittal_law_ = lip::SagittalFootstepLaw::Make(lip_params_, command.vx_mps);
+  frontal_law_ =
+      lip::FrontalFootstepLaw::Make(lip_params_, command.vy_mps, settings_.step_width_m);
+  telemetry_.x_star = sagittal_law_.x_star;
+  telemetry_.y_star = frontal_law_.Target(lip_stance);
+
+  const double phase = telemetry_.time_in_step_s / settings_.step_time_s;
+  if (phase >= settings_.swing_target_freeze_phase) swing_target_frozen_ = true;
+  if (!swing_target_frozen_) {
+    const double mirror = stance == Side::kLeft ? -1.0 : 1.0;
+    telemetry_.phi_x_m =
+        Regulate(&sagittal_regulator_, settings_.adapt_sagittal, telemetry_.x_pre, 1.0);
+    telemetry_.phi_y_m =
+        Regulate(&frontal_regulator_, settings_.adapt_frontal, telemetry_.y_pre, mirror);
+    double u_x = sagittal_law_.Placement(telemetry_.x_pre, telemetry_.phi_x_m);
+    double u_y = frontal_law_.Placement(telemetry_.y_pre, lip_stance, telemetry_.phi_y_m);
+    // Keep the step inside what the legs can reach without crossing: the left foot lands to the
+    // left of the right one and vice versa. Every clamp is counted.
+    const double max_len = settings_.max_step_length_m;
+    const double u_x_clamped = std::clamp(u_x, -max_len, max_len);
+    const double lateral_sign = stance == Side::kRight ? 1.0 : -1.0;
+    const double u_y_clamped =
+        lateral_sign * std::clamp(lateral_sign * u_y, settings_.min_step_width_m,
+                                  settings_.max_step_width_m);
+    if (u_x_clamped != u_x || u_y_clamped != u_y || !std::isfinite(u_x) || !std::isfinite(u_y)) {
+      ++telemetry_.footstep_clamps;
+    }
+    telemetry_.u_x_m = std::isfinite(u_x_clamped) ? u_x_clamped : 0.0;
+    telemetry_.u_y_m =
+        std::isfinite(u_y_clamped) ? u_y_clamped : lateral_sign * settings_.step_width_m;
+  }
+  swing_.target_xy_W = stance_W.head<2>() + Eigen::Vector2d(telemetry_.u_x_m, telemetry_.u_y_m);
+  swing_.landing_z_m = stance_W.z() - settings_.landing_depth_m;
+  telemetry_.swing_target_W =
+      Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);
+}
+
+void WalkingController::FillIkTargets(ik::IkTargets* targets) {
+  targets->torso_orientation_W = HeadingOrientation();
+  targets->torso_angular_velocity_W.setZero();
+  if (telemetry_.mode != GaitMode::kStepping) {
+    targets->double_support = true;
+    targets->stance = Side::kLeft;
+    targets->com_position_W = stand_com_W_;
+    targets->com_velocity_W.setZero();
+    return;
+  }
+  targets->double_support = false;
+  targets->stance = telemetry_.stance;
+  const Eigen::Vector3d com_W = kinematics_.com_position_W();
+  // Horizontally the CoM is the pendulum's: foot placement, not the IK, steers it. The task only
+  // asks the body to keep moving as the LIP does, and holds the height z0 over the stance foot.
+  targets->com_position_W = com_W;
+  targets->com_position_W.z() = telemetry_.stance_foot_W.z() + settings_.com_height_m;
+  targets->com_velocity_W = Eigen::Vector3d(telemetry_.lip_x.y(), telemetry_.lip_y.y(), 0.0);
+  const trajectory::SwingSample sample =
+      swing_.Evaluate(telemetry_.time_in_step_s - step_start_offset_s_);
+  targets->swing_position_W = sample.position_W;
+  telemetry_.swing_reference_W = sample.position_W;
+  telemetry_.swing_foot_W =
+      kinematics_.site_pose(model_->sole_site(robot::Other(telemetry_.stance))).position_W;
+  targets->swing_velocity_W = sample.velocity_W;
+  targets->swing_orientation_W = HeadingOrientation();
+}
+
+void WalkingController::IntegrateReferences(const Eigen::VectorXd& qvel_desired,
+                                            const JointVector& q) {
+  const double dt = settings_.control_dt_s;
+  const double max_offset = settings_.max_reference_offset_rad;
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const robot::JointIndex& joint = model_->actuated(a);
+    const double base = settings_.reference_integration == ReferenceIntegration::kMeasured
+                            ? q(a)
+                            : joint_reference_(a);
+    double reference = base + dt * qvel_desired(joint.dof_address);
+    reference = std::clamp(reference, joint.position_min_rad, joint.position_max_rad);
+    const double clamped = std::clamp(reference, q(a) - max_offset, q(a) + max_offset);
+    if (clamped != reference) ++telemetry_.reference_clamps;
+    joint_reference_(a) = clamped;
+  }
+  if (telemetry_.mode == GaitMode::kStepping) {
+    // The stance ankle is limp; keep its reference on the measurement so that it is in sync when
+    // the leg swings again.
+    for (int j : {robot::kAnklePitch, robot::kAnkleRoll}) {
+      const int a = model_->leg(telemetry_.stance, static_cast<robot::LegJoint>(j)).actuator_id;
+      joint_reference_(a) = q(a);
+    }
+  }
+}
+
+const JointGains& WalkingController::GainsFor(int actuator) const {
+  for (Side side : {Side::kLeft, Side::kRight}) {
+    for (int j = 0; j < robot::kLegJointCount; ++j) {
+      if (model_->leg(side, static_cast<robot::LegJoint>(j)).actuator_id != actuator) continue;
+      switch (j) {
+        case robot::kHipRoll: return settings_.hip_roll;
+        case robot::kHipYaw: return settings_.hip_yaw;
+        case robot::kHipPitch: return settings_.hip_pitch;
+        case robot::kKnee: return settings_.knee;
+        default: return settings_.ankle;
+      }
+    }
+  }
+  return settings_.arm;
+}
+
+void WalkingController::ComputeTorques(const Eigen::VectorXd& qvel_desired, const JointVector& q,
+                                       const JointVector& qdot) {
+  const bool stepping = telemetry_.mode == GaitMode::kStepping;
+  const Side stance = telemetry_.stance;
+  // Right after touchdown the Kd term reacts to the impact and kicks the new stance leg into its
+  // torque limits; ramping Kd in over a few milliseconds removes the bounce.
+  const double kd_ramp =
+      settings_.stance_kd_ramp_s > 0.0
+          ? std::min(1.0, time_since_touchdown_s_ / settings_.stance_kd_ramp_s)
+          : 1.0;
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const robot::JointIndex& joint = model_->actuated(a);
+    const JointGains& gains = GainsFor(a);
+    double kd = gains.kd_Nms_per_rad;
+    bool on_stance_leg = false;
+    bool stance_ankle = false;
+    if (stepping) {
+      for (int j = 0; j < robot::kLegJointCount; ++j) {
+        if (model_->leg(stance, static_cast<robot::LegJoint>(j)).actuator_id == a) {
+          on_stance_leg = true;
+          stance_ankle = j == robot::kAnklePitch || j == robot::kAnkleRoll;
+        }
+      }
+    }
+    if (stance_ankle) {  // underactuated walking: the stance ankle carries no torque
+      torque_.torque_Nm(a) = 0.0;
+      continue;
+    }
+    if (on_stance_leg) kd *= kd_ramp;
+    const double tau = gains.kp_Nm_per_rad * (joint_reference_(a) - q(a)) +
+                       kd * (qvel_desired(joint.dof_address) - qdot(a));
+    const double limited = std::clamp(tau, -joint.torque_limit_Nm, joint.torque_limit_Nm);
+    if (limited != tau) ++telemetry_.torque_saturations;
+    torque_.torque_Nm(a) = limited;
+  }
+}
+
+}  // namespace lipwalk::control

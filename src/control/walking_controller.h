@@ -1,0 +1,193 @@
+#pragma once
+// The walking controller, stage by stage as in the paper (see ../../README.md, "Controller"):
+//
+//   gait phase + stance switching  ->  LIP state of the CoM relative to the stance foot and its
+//   end-of-step prediction  ->  footstep law u = u* + K (x - x*) + phi per plane (neural
+//   regulator phi, frontal by default)  ->  task-space references (CoM height, torso upright,
+//   Bezier swing foot to u)  ->  QP inverse kinematics  ->  q_d  ->  joint PD, stance ankle limp.
+//
+// One Step() per control tick (1 kHz). Everything is allocated at construction; Step() does
+// not allocate and its work is bounded (the QP has an iteration limit).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <array>
+#include <random>
+
+#include "adaptation/neural_regulator.h"
+#include "control/robot_io.h"
+#include "ik/qp_ik.h"
+#include "lip/footstep_controller.h"
+#include "lip/lip_model.h"
+#include "robot/kinematics.h"
+#include "robot/robot_model.h"
+#include "trajectory/swing_trajectory.h"
+
+namespace lipwalk::control {
+
+struct JointGains {
+  double kp_Nm_per_rad = 0.0;
+  double kd_Nms_per_rad = 0.0;
+};
+
+enum class VelocitySource {
+  kAngularMomentum,  // ALIP: L about the contact point / (m z0); smooth under leg swing
+  kComVelocity,      // the CoM velocity itself; jumps when the 12.9 kg leg swings
+};
+
+enum class ReferenceIntegration {
+  kPreviousReference,  // q_d <- q_d + dt qdot_d, re-synchronized at stance switches
+  kMeasured,           // q_d = q + dt qdot_d (the paper's text)
+};
+
+struct WalkingSettings {
+  double control_dt_s = 0.001;
+  // Gait and LIP template.
+  double step_time_s = 0.3;
+  double step_width_m = 0.22;
+  double com_height_m = 0.95;
+  double swing_clearance_m = 0.09;
+  double landing_depth_m = 0.003;
+  double touchdown_min_phase = 0.6;   // earliest contact-triggered switch, fraction of T
+  double late_touchdown_phase = 1.3;  // switch without contact at this fraction of T
+  double swing_target_freeze_phase = 0.85;  // the landing point stops moving after this phase
+  double stand_s = 1.0;
+  double step_in_place_s = 2.0;
+  double command_acceleration_limit_mps2 = 0.5;  // rate limit on the velocity command
+  // Footstep control.
+  bool adapt_sagittal = false;
+  bool adapt_frontal = true;
+  VelocitySource velocity_source = VelocitySource::kAngularMomentum;
+  adaptation::RegulatorConfig regulator;
+  double max_step_length_m = 0.6;
+  double min_step_width_m = 0.08;
+  double max_step_width_m = 0.5;
+  // Inverse kinematics and joint control.
+  ik::IkSettings ik;
+  ReferenceIntegration reference_integration = ReferenceIntegration::kPreviousReference;
+  double max_reference_offset_rad = 0.5;
+  JointGains hip_roll{500, 100};
+  JointGains hip_yaw{300, 10};
+  JointGains hip_pitch{600, 100};
+  JointGains knee{600, 100};
+  JointGains ankle{200, 5};
+  JointGains arm{100, 10};
+  double stance_kd_ramp_s = 0.015;
+  double damping_mode_kd_Nms_per_rad = 20.0;
+};
+
+struct WalkCommand {
+  double vx_mps = 0.0;
+  double vy_mps = 0.0;
+};
+
+enum class GaitMode { kStanding, kStepping, kDamping };
+
+// What the controller knows and decided this tick, for logs and tests.
+struct ControllerTelemetry {
+  GaitMode mode = GaitMode::kStanding;
+  robot::Side stance = robot::Side::kLeft;
+  double time_in_step_s = 0.0;
+  int steps = 0;
+  WalkCommand command_applied;          // after the start-up sequence and the rate limit
+  Eigen::Vector2d lip_x = Eigen::Vector2d::Zero();  // sagittal (p, v) rel. stance foot, now
+  Eigen::Vector2d lip_y = Eigen::Vector2d::Zero();  // frontal
+  Eigen::Vector2d x_pre = Eigen::Vector2d::Zero();  // predicted pre-impact states
+  Eigen::Vector2d y_pre = Eigen::Vector2d::Zero();
+  Eigen::Vector2d x_star = Eigen::Vector2d::Zero();  // their targets
+  Eigen::Vector2d y_star = Eigen::Vector2d::Zero();
+  double u_x_m = 0.0;
+  double u_y_m = 0.0;
+  double phi_x_m = 0.0;
+  double phi_y_m = 0.0;
+  // Pre-impact errors measured at the last touchdown (the paper's ||e||).
+  Eigen::Vector2d last_error_x = Eigen::Vector2d::Zero();
+  Eigen::Vector2d last_error_y = Eigen::Vector2d::Zero();
+  Eigen::Vector3d stance_foot_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_target_W = Eigen::Vector3d::Zero();     // landing point
+  Eigen::Vector3d swing_reference_W = Eigen::Vector3d::Zero();  // trajectory sample now
+  Eigen::Vector3d swing_foot_W = Eigen::Vector3d::Zero();       // measured
+  // Counters of every safety action taken (none is silent).
+  int qp_failures = 0;
+  int torque_saturations = 0;
+  int footstep_clamps = 0;
+  int reference_clamps = 0;
+  int late_touchdowns = 0;
+  int invalid_measurements = 0;
+};
+
+class WalkingController {
+ public:
+  // `rng` draws the regulators' fixed input weights; it is not kept.
+  WalkingController(const robot::RobotModel& model, const WalkingSettings& settings,
+                    std::mt19937_64& rng);
+
+  // One control tick. The first call starts the start-up sequence (stand, then step in place,
+  // then follow the command).
+  const TorqueCommand& Step(const Measurement& measurement, const WalkCommand& command);
+
+  // Fail safe: from now on only joint damping (no position control), for a fall or a fault.
+  void EnterDampingMode() { telemetry_.mode = GaitMode::kDamping; }
+
+  const ControllerTelemetry& telemetry() const { return telemetry_; }
+  const ik::IkResult& last_ik() const { return *last_ik_; }
+  const robot::Kinematics& kinematics() const { return kinematics_; }
+  const JointVector& joint_reference_rad() const { return joint_reference_; }
+  const WalkingSettings& settings() const { return settings_; }
+
+ private:
+  struct PlaneRegulator {
+    adaptation::NeuralRegulator network;
+    adaptation::Hidden hidden_this_step;  // from the last Evaluate of the running step
+    adaptation::Hidden hidden_last_step;  // the one whose phi placed the foot last touchdown
+    bool has_last_step = false;
+  };
+
+  bool LoadMeasurement(const Measurement& measurement);
+  void StartStepping();
+  void SwitchStance();
+  void UpdateCommand(const WalkCommand& command);
+  void PlanStep();
+  void FillIkTargets(ik::IkTargets* targets);
+  void IntegrateReferences(const Eigen::VectorXd& qvel_desired, const JointVector& q);
+  void ComputeTorques(const Eigen::VectorXd& qvel_desired, const JointVector& q,
+                      const JointVector& qdot);
+  double Regulate(PlaneRegulator* regulator, bool enabled, const Eigen::Vector2d& x_pre,
+                  double mirror);
+  void Learn(PlaneRegulator* regulator, const Eigen::Vector2d& error, double mirror);
+  Eigen::Vector2d LipVelocity() const;
+  const JointGains& GainsFor(int actuator) const;
+
+  const robot::RobotModel* model_;
+  WalkingSettings settings_;
+  lip::LipParams lip_params_;
+  lip::StepToStep step_map_;
+  robot::Kinematics kinematics_;
+  ik::QpInverseKinematics ik_;
+  PlaneRegulator sagittal_regulator_;
+  PlaneRegulator frontal_regulator_;
+  const ik::IkResult* last_ik_ = nullptr;
+
+  Eigen::VectorXd qpos_;
+  Eigen::VectorXd qvel_;
+  Eigen::VectorXd qpos_reference_;  // full-size configuration the IK integrates from
+  JointVector joint_reference_ = JointVector::Zero();
+  JointVector measured_q_ = JointVector::Zero();
+  JointVector measured_qdot_ = JointVector::Zero();
+  TorqueCommand torque_;
+
+  bool started_ = false;
+  double start_time_s_ = 0.0;
+  double time_s_ = 0.0;
+  Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();
+  double step_start_offset_s_ = 0.0;  // the first step starts half-way (see StartStepping)
+  double time_since_touchdown_s_ = 0.0;
+  bool swing_target_frozen_ = false;
+  lip::SagittalFootstepLaw sagittal_law_;
+  lip::FrontalFootstepLaw frontal_law_;
+  trajectory::SwingTrajectory swing_;
+  bool foot_contact_[2] = {true, true};
+  ControllerTelemetry telemetry_;
+};
+
+}  // namespace lipwalk::control

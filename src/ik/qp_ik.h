@@ -1,0 +1,104 @@
+#pragma once
+// The paper's QP-based resolved inverse kinematics: every control tick, find the generalized
+// velocity qdot_d (floating base included) that best realizes the task-space references,
+//
+//   min  sum_i w_i |J_i qdot_d - v_i|^2 + posture + damping
+//   s.t. J_stance qdot_d = 0                       (the stance foot, or both feet, do not move)
+//        qdot_d[passive] = qdot[passive]           (the limp stance ankle moves as measured)
+//        -v_max <= qdot_d <= v_max,  q_min <= q_ref + dt qdot_d <= q_max,
+//
+// with task velocities v_i = v_d + K (p_d - p) for positions and w_d - K e for orientations (e the
+// paper's quaternion error). Tasks: CoM position (height and horizontal weighted apart), torso
+// orientation, swing-foot position and orientation. The caller integrates q_d = q_ref + dt qdot_d.
+//
+// Everything is preallocated at construction: Solve() does not allocate.
+
+#include <array>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "qp/dense_qp.h"
+#include "robot/kinematics.h"
+#include "robot/robot_model.h"
+
+namespace lipwalk::ik {
+
+struct TaskWeight {
+  double weight = 0.0;      // relative importance (dimensionless)
+  double gain_per_s = 0.0;  // feedback gain on the task error (1/s)
+};
+
+struct IkSettings {
+  double dt_s = 0.001;
+  TaskWeight com_height{100.0, 10.0};
+  TaskWeight com_horizontal{1.0, 1.0};
+  TaskWeight com_horizontal_standing{100.0, 5.0};
+  TaskWeight torso_orientation{100.0, 20.0};
+  TaskWeight swing_position{100.0, 30.0};
+  TaskWeight swing_orientation{30.0, 20.0};
+  TaskWeight posture{0.01, 5.0};       // every actuated joint toward its nominal angle
+  TaskWeight arm_posture{1.0, 5.0};    // the arms, held at their nominal angles
+  double damping = 1e-3;               // Tikhonov term on qdot_d
+  int max_qp_iterations = 200;
+};
+
+// What the IK is asked to do in one tick. All quantities in the world frame W.
+struct IkTargets {
+  bool double_support = false;  // standing: both feet fixed, no swing task, ankles actuated
+  robot::Side stance = robot::Side::kLeft;
+  Eigen::Vector3d com_position_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d com_velocity_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond torso_orientation_W = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d torso_angular_velocity_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_position_W = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_velocity_W = Eigen::Vector3d::Zero();
+  Eigen::Quaterniond swing_orientation_W = Eigen::Quaterniond::Identity();
+};
+
+struct IkResult {
+  qp::QpStatus status = qp::QpStatus::kSolved;
+  int qp_iterations = 0;
+  Eigen::VectorXd qvel_desired;  // nv; on a failed solve: the measured velocity (a safe hold)
+};
+
+class QpInverseKinematics {
+ public:
+  QpInverseKinematics(const robot::RobotModel& model, const IkSettings& settings);
+
+  // `kinematics` must have been updated with the measured state. `qpos_reference` is the
+  // configuration that q_d is integrated from (the measured q, or the previous reference): the
+  // position limits apply to q_d = qpos_reference + dt qdot_d.
+  const IkResult& Solve(robot::Kinematics& kinematics, const IkTargets& targets,
+                        const Eigen::Ref<const Eigen::VectorXd>& qpos_reference);
+
+  const IkSettings& settings() const { return settings_; }
+  const Eigen::VectorXd& nominal_qpos() const { return nominal_qpos_; }
+
+ private:
+  struct Workspace {
+    Workspace(int nv, int n_eq);
+    qp::DenseQpProblem problem;
+    qp::DenseQpSolver solver;
+  };
+  void AddWeightedRows(const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
+                       const Eigen::Vector3d& target, double weight);
+  void FillBounds(qp::DenseQpProblem& problem, const robot::Kinematics& kinematics,
+                  const Eigen::Ref<const Eigen::VectorXd>& qpos_reference, int passive_a,
+                  int passive_b) const;
+
+  const robot::RobotModel* model_;
+  IkSettings settings_;
+  int nv_;
+  Eigen::VectorXd nominal_qpos_;
+  // Task rows stacked with sqrt(weight) scaling: H = A'A + diag, g = -A'b - ...
+  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> task_rows_;
+  Eigen::VectorXd task_targets_;
+  int task_row_count_ = 0;
+  std::array<bool, 32> is_arm_actuator_{};
+  Workspace single_support_;  // 6 stance-foot rows + 2 passive-ankle rows
+  Workspace double_support_;  // 12 rows: both feet
+  IkResult result_;
+};
+
+}  // namespace lipwalk::ik

@@ -1,0 +1,67 @@
+#include "sim/mujoco_robot.h"
+
+#include <cmath>
+
+#include "common/error.h"
+
+namespace lipwalk::sim {
+
+MujocoRobot::MujocoRobot(const robot::RobotModel& model) : model_(&model), data_(model) {
+  const double timestep = model.mj().opt.timestep;
+  substeps_ = static_cast<int>(std::lround(0.001 / timestep));
+  if (substeps_ < 1 || std::abs(substeps_ * timestep - 0.001) > 1e-9) {
+    throw InputError("model file '" + model.path() + "': timestep " + std::to_string(timestep) +
+                     " s does not divide the 1 ms control period");
+  }
+  data_.ResetToStand(model);
+}
+
+void MujocoRobot::BeginTick() { mj_step1(&model_->mj(), &data_.mj()); }
+
+void MujocoRobot::FinishTick() {
+  const mjModel& m = model_->mj();
+  mjData& d = data_.mj();
+  mj_step2(&m, &d);
+  for (int i = 1; i < substeps_; ++i) mj_step(&m, &d);
+}
+
+const control::Measurement& MujocoRobot::Read() {
+  const mjModel& m = model_->mj();
+  const mjData& d = data_.mj();
+  control::Measurement& out = measurement_;
+  out.time_s = d.time;
+  for (int a = 0; a < control::kActuatorCount; ++a) {
+    const robot::JointIndex& joint = model_->actuated(a);
+    out.joint_position_rad(a) = d.qpos[joint.qpos_address];
+    out.joint_velocity_radps(a) = d.qvel[joint.dof_address];
+  }
+  // The state estimator's place: the simulator's base state (see README).
+  out.base_position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
+  out.imu_orientation_W = Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
+  out.base_linear_velocity_W = Eigen::Map<const Eigen::Vector3d>(d.qvel);
+  out.imu_angular_velocity_B = Eigen::Map<const Eigen::Vector3d>(d.qvel + 3);
+  out.foot_contact[0] = out.foot_contact[1] = false;
+  for (int c = 0; c < d.ncon; ++c) {
+    const mjContact& contact = d.contact[c];
+    for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
+      const int foot = model_->foot_geom(side);
+      if ((contact.geom1 == foot || contact.geom2 == foot) && contact.dist < 1e-3) {
+        out.foot_contact[static_cast<int>(side)] = true;
+      }
+    }
+  }
+  (void)m;
+  return out;
+}
+
+void MujocoRobot::Write(const control::TorqueCommand& command) {
+  Eigen::Map<Eigen::VectorXd>(data_.mj().ctrl, model_->nu()) = command.torque_Nm;
+}
+
+void MujocoRobot::SetTorsoForce(const Eigen::Vector3d& force_W) {
+  double* wrench = data_.mj().xfrc_applied + 6 * model_->torso_body();
+  Eigen::Map<Eigen::Vector3d> force(wrench);
+  force = force_W;
+}
+
+}  // namespace lipwalk::sim

@@ -1,0 +1,284 @@
+#include "sim/walk_runner.h"
+
+#include <nlohmann/json.hpp>
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iomanip>
+#include <iostream>
+#include <random>
+
+#include "common/error.h"
+#include "sim/mujoco_robot.h"
+
+namespace lipwalk::sim {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+constexpr double kFallTorsoHeight_m = 0.55;
+constexpr double kFallTiltCos = 0.6427876;  // torso z axis more than 50 deg from vertical
+constexpr double kDampingAfterFall_s = 0.5;
+
+const CommandSegment& ActiveSegment(const std::vector<CommandSegment>& schedule, double t_s) {
+  std::size_t active = 0;
+  for (std::size_t i = 0; i < schedule.size(); ++i) {
+    if (schedule[i].t_s <= t_s) active = i;
+  }
+  return schedule[active];
+}
+
+Eigen::Vector3d DisturbanceForce(const std::vector<Disturbance>& pushes, double t_s) {
+  Eigen::Vector3d force = Eigen::Vector3d::Zero();
+  for (const Disturbance& push : pushes) {
+    if (t_s >= push.t_s && t_s < push.t_s + push.duration_s) force += push.force_N;
+  }
+  return force;
+}
+
+const char* kLegJointColumns[] = {"hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch",
+                                  "ankle_roll"};
+
+struct Sample {
+  double t_s;
+  Eigen::Vector2d base_xy;
+};
+
+}  // namespace
+
+WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings& settings,
+                    const RunOptions& options) {
+  const std::string model_path =
+      scenario.model_path.empty() ? robot::RobotModel::DefaultScenePath() : scenario.model_path;
+  // The simulated world and the controller's model are separate: experiments may change one
+  // (friction, payload) without the controller knowing.
+  robot::RobotModel world = robot::RobotModel::Load(model_path);
+  const robot::RobotModel controller_model = robot::RobotModel::Load(model_path);
+  {
+    mjModel& m = world.mutable_mj();
+    for (int geom : {world.floor_geom(), world.foot_geom(robot::Side::kLeft),
+                     world.foot_geom(robot::Side::kRight)}) {
+      m.geom_friction[3 * geom] = scenario.friction;
+    }
+  }
+  MujocoRobot robot(world);
+  std::mt19937_64 rng(scenario.seed);
+  control::WalkingController controller(controller_model, settings, rng);
+
+  std::ofstream log;
+  std::filesystem::path out_dir(options.out_dir);
+  if (!options.out_dir.empty()) {
+    std::error_code error;
+    std::filesystem::create_directories(out_dir, error);
+    if (error) throw RunError("cannot create output folder '" + options.out_dir + "': " +
+                              error.message());
+    for (const char* name : {"log.csv", "summary.json"}) {
+      std::filesystem::remove(out_dir / name, error);  // never leave an old result beside a new run
+    }
+    log.open(out_dir / "log.csv.partial");
+    if (!log) throw RunError("cannot write '" + (out_dir / "log.csv.partial").string() + "'");
+    log << "t,base_x,base_y,base_z,base_yaw,base_vx,base_vy,com_x,com_y,com_z,cmd_vx,cmd_vy,"
+           "cmd_applied_vx,cmd_applied_vy,stance,mode,steps,lateral_error,sagittal_error,"
+           "lip_x_p,lip_x_v,lip_y_p,lip_y_v,x_star_p,x_star_v,y_star_p,y_star_v,u_x,u_y,"
+           "phi_x,phi_y,stance_foot_x,stance_foot_y,push_fx,push_fy,push_fz,qp_status,"
+           "swing_x,swing_y,swing_z,swing_ref_x,swing_ref_y,swing_ref_z,base_roll,base_pitch";
+    for (const char* side : {"left", "right"}) {
+      for (const char* joint : kLegJointColumns) {
+        log << ",q_" << side << "_" << joint << ",qd_" << side << "_" << joint << ",tau_" << side
+            << "_" << joint;
+      }
+    }
+    log << "\n" << std::setprecision(6);
+  }
+
+  WalkSummary summary;
+  const int log_every = std::max(1, static_cast<int>(std::lround(1000.0 / scenario.log_rate_hz)));
+  const long total_ticks = std::lround(scenario.duration_s / robot.control_dt_s());
+  std::vector<Sample> samples;
+  samples.reserve(static_cast<std::size_t>(total_ticks / 10 + 2));
+  double controller_seconds = 0.0;
+  double lateral_error_sum = 0.0;
+  int lateral_error_count = 0;
+  int last_steps = 0;
+  const Clock::time_point wall_start = Clock::now();
+  double next_progress_s = 10.0;
+  double damping_until_s = -1.0;
+  summary.start_xy_m = Eigen::Map<const Eigen::Vector2d>(robot.data().mj().qpos);
+
+  for (long tick = 0; tick < total_ticks; ++tick) {
+    robot.BeginTick();
+    const control::Measurement& measurement = robot.Read();
+    const double t_s = measurement.time_s;
+    const CommandSegment& segment = ActiveSegment(scenario.command, t_s);
+    const Eigen::Vector3d push = DisturbanceForce(scenario.disturbances, t_s);
+    robot.SetTorsoForce(push);
+
+    const Clock::time_point control_start = Clock::now();
+    const control::TorqueCommand& torque =
+        controller.Step(measurement, control::WalkCommand{segment.vx_mps, segment.vy_mps});
+    controller_seconds += std::chrono::duration<double>(Clock::now() - control_start).count();
+    robot.Write(torque);
+    robot.FinishTick();
+
+    const control::ControllerTelemetry& telemetry = controller.telemetry();
+    if (telemetry.steps != last_steps) {
+      last_steps = telemetry.steps;
+      if (t_s >= 10.0) {
+        lateral_error_sum += telemetry.last_error_y.norm();
+        ++lateral_error_count;
+      }
+    }
+    const mjData& d = robot.data().mj();
+    const Eigen::Vector2d base_xy(d.qpos[0], d.qpos[1]);
+    summary.max_horizontal_drift_m =
+        std::max(summary.max_horizontal_drift_m, (base_xy - summary.start_xy_m).norm());
+    if (tick % 10 == 0) samples.push_back(Sample{d.time, base_xy});
+
+    // Fall detection, then the fail-safe: damping only, for a moment, then stop.
+    const Eigen::Quaterniond orientation(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
+    const double tilt_cos = orientation.toRotationMatrix()(2, 2);
+    if (!summary.fell && (d.qpos[2] < kFallTorsoHeight_m || tilt_cos < kFallTiltCos)) {
+      summary.fell = true;
+      summary.fall_time_s = d.time;
+      controller.EnterDampingMode();
+      damping_until_s = d.time + kDampingAfterFall_s;
+      if (options.progress) std::cerr << "lipwalk: fell at t = " << d.time << " s\n";
+    }
+
+    if (log.is_open() && tick % log_every == 0) {
+      const robot::Kinematics& kin = controller.kinematics();
+      const Eigen::Vector3d com = kin.com_position_W();
+      const double yaw = robot::YawOf(orientation.toRotationMatrix());
+      log << d.time << ',' << d.qpos[0] << ',' << d.qpos[1] << ',' << d.qpos[2] << ',' << yaw
+          << ',' << d.qvel[0] << ',' << d.qvel[1] << ',' << com.x() << ',' << com.y() << ','
+          << com.z() << ',' << segment.vx_mps << ',' << segment.vy_mps << ','
+          << telemetry.command_applied.vx_mps << ',' << telemetry.command_applied.vy_mps << ','
+          << (telemetry.stance == robot::Side::kLeft ? 'L' : 'R') << ','
+          << static_cast<int>(telemetry.mode) << ',' << telemetry.steps << ','
+          << telemetry.last_error_y.norm() << ',' << telemetry.last_error_x.norm() << ','
+          << telemetry.lip_x.x() << ',' << telemetry.lip_x.y() << ',' << telemetry.lip_y.x()
+          << ',' << telemetry.lip_y.y() << ',' << telemetry.x_star.x() << ','
+          << telemetry.x_star.y() << ',' << telemetry.y_star.x() << ',' << telemetry.y_star.y()
+          << ',' << telemetry.u_x_m << ',' << telemetry.u_y_m << ',' << telemetry.phi_x_m << ','
+          << telemetry.phi_y_m << ',' << telemetry.stance_foot_W.x() << ','
+          << telemetry.stance_foot_W.y() << ',' << push.x() << ',' << push.y() << ','
+          << push.z() << ',' << static_cast<int>(controller.last_ik().status);
+      for (const Eigen::Vector3d* v : {&telemetry.swing_foot_W, &telemetry.swing_reference_W}) {
+        log << ',' << v->x() << ',' << v->y() << ',' << v->z();
+      }
+      const Eigen::Matrix3d rotation = orientation.toRotationMatrix();
+      log << ',' << std::atan2(rotation(2, 1), rotation(2, 2)) << ','
+          << std::asin(std::clamp(-rotation(2, 0), -1.0, 1.0));
+      for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
+        for (int j = 0; j < robot::kLegJointCount; ++j) {
+          const int a = controller_model.leg(side, static_cast<robot::LegJoint>(j)).actuator_id;
+          log << ',' << measurement.joint_position_rad(a) << ','
+              << measurement.joint_velocity_radps(a) << ',' << torque.torque_Nm(a);
+        }
+      }
+      log << '\n';
+    }
+    if (options.progress && d.time >= next_progress_s) {
+      next_progress_s += 10.0;
+      const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
+      std::cerr << "lipwalk: t = " << std::fixed << std::setprecision(0) << d.time << " / "
+                << scenario.duration_s << " s, " << telemetry.steps << " steps, x = "
+                << std::setprecision(2) << d.qpos[0] << " m, " << std::setprecision(1)
+                << d.time / std::max(wall, 1e-9) << "x real time\n"
+                << std::defaultfloat;
+    }
+    if (summary.fell && d.time >= damping_until_s) break;
+  }
+
+  const mjData& d = robot.data().mj();
+  summary.duration_s = d.time;
+  summary.steps = controller.telemetry().steps;
+  summary.counters = controller.telemetry();
+  summary.end_xy_m = Eigen::Map<const Eigen::Vector2d>(d.qpos);
+  summary.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
+  summary.realtime_factor = summary.duration_s / std::max(summary.wall_time_s, 1e-9);
+  summary.controller_share = controller_seconds / std::max(summary.wall_time_s, 1e-9);
+  summary.mean_lateral_error =
+      lateral_error_count > 0 ? lateral_error_sum / lateral_error_count : 0.0;
+
+  // Per command segment: mean velocity over its last 10 s (or second half), from displacement.
+  const double end_s = summary.fell ? summary.fall_time_s : summary.duration_s;
+  auto position_at = [&samples](double t_s) {
+    for (const Sample& sample : samples) {
+      if (sample.t_s >= t_s) return sample.base_xy;
+    }
+    return samples.back().base_xy;
+  };
+  for (std::size_t i = 0; i < scenario.command.size(); ++i) {
+    SegmentResult result;
+    result.t_start_s = scenario.command[i].t_s;
+    result.t_end_s =
+        i + 1 < scenario.command.size() ? scenario.command[i + 1].t_s : scenario.duration_s;
+    if (result.t_start_s >= scenario.duration_s) break;
+    result.cmd_vx_mps = scenario.command[i].vx_mps;
+    result.cmd_vy_mps = scenario.command[i].vy_mps;
+    const double length = result.t_end_s - result.t_start_s;
+    result.window_start_s = result.t_end_s - std::min(10.0, 0.5 * length);
+    result.complete = !samples.empty() && end_s >= result.t_end_s - 1e-6;
+    if (result.complete) {
+      const Eigen::Vector2d displacement =
+          position_at(result.t_end_s - 1e-3) - position_at(result.window_start_s);
+      const double window = result.t_end_s - 1e-3 - result.window_start_s;
+      result.mean_vx_mps = displacement.x() / window;
+      result.mean_vy_mps = displacement.y() / window;
+      result.error_vx_mps = result.mean_vx_mps - result.cmd_vx_mps;
+      result.error_vy_mps = result.mean_vy_mps - result.cmd_vy_mps;
+    }
+    summary.segments.push_back(result);
+  }
+
+  if (log.is_open()) {
+    log.close();
+    std::filesystem::rename(out_dir / "log.csv.partial", out_dir / "log.csv");
+    std::ofstream json(out_dir / "summary.json.partial");
+    json << SummaryJson(summary) << "\n";
+    json.close();
+    std::filesystem::rename(out_dir / "summary.json.partial", out_dir / "summary.json");
+  }
+  return summary;
+}
+
+std::string SummaryJson(const WalkSummary& summary) {
+  nlohmann::json json;
+  json["fell"] = summary.fell;
+  json["fall_time_s"] = summary.fell ? nlohmann::json(summary.fall_time_s) : nlohmann::json();
+  json["duration_s"] = summary.duration_s;
+  json["steps"] = summary.steps;
+  json["max_horizontal_drift_m"] = summary.max_horizontal_drift_m;
+  json["mean_lateral_error_after_10s"] = summary.mean_lateral_error;
+  json["realtime_factor"] = summary.realtime_factor;
+  json["controller_share"] = summary.controller_share;
+  json["wall_time_s"] = summary.wall_time_s;
+  nlohmann::json segments = nlohmann::json::array();
+  for (const SegmentResult& s : summary.segments) {
+    segments.push_back({{"t_start_s", s.t_start_s},
+                        {"t_end_s", s.t_end_s},
+                        {"cmd_vx_mps", s.cmd_vx_mps},
+                        {"cmd_vy_mps", s.cmd_vy_mps},
+                        {"window_start_s", s.window_start_s},
+                        {"complete", s.complete},
+                        {"mean_vx_mps", s.complete ? nlohmann::json(s.mean_vx_mps) : nlohmann::json()},
+                        {"mean_vy_mps", s.complete ? nlohmann::json(s.mean_vy_mps) : nlohmann::json()},
+                        {"error_vx_mps", s.complete ? nlohmann::json(s.error_vx_mps) : nlohmann::json()},
+                        {"error_vy_mps", s.complete ? nlohmann::json(s.error_vy_mps) : nlohmann::json()}});
+  }
+  json["segments"] = segments;
+  const control::ControllerTelemetry& c = summary.counters;
+  json["safety"] = {{"qp_failures", c.qp_failures},
+                    {"torque_saturations", c.torque_saturations},
+                    {"footstep_clamps", c.footstep_clamps},
+                    {"reference_clamps", c.reference_clamps},
+                    {"late_touchdowns", c.late_touchdowns},
+                    {"invalid_measurements", c.invalid_measurements}};
+  return json.dump(2);
+}
+
+}  // namespace lipwalk::sim
