@@ -7,5 +7,7 @@
 namespace lipwalk::app {
 
 void RegisterLipCommands(CLI::App& app);    // `lip`, `template`   (cli_lip.cc)
+void RegisterWalkCommand(CLI::App& app);    // `walk`              (cli_walk.cc)
+void RegisterBenchCommands(CLI::App& app);  // `bench ik|loop`     (cli_bench.cc)
 
 }  // namespace lipwalk::app

@@ -12,8 +12,12 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   app.set_version_flag("--version", "lipwalk 0.1.0");
   lipwalk::app::RegisterLipCommands(app);
+  lipwalk::app::RegisterWalkCommand(app);
+  lipwalk::app::RegisterBenchCommands(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {
+    return e.get_exit_code();  // a command that ran and reports its outcome by exit code
   } catch (const CLI::ParseError& e) {
     return app.exit(e);  // usage errors: CLI11 prints the message, exit code is non-zero
   } catch (const lipwalk::InputError& e) {

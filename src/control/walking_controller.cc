@@ -4,6 +4,8 @@
 #include <cmath>
 #include <string>
 
+#include <mujoco/mujoco.h>
+
 #include "common/error.h"
 
 namespace lipwalk::control {
@@ -29,6 +31,10 @@ WalkingController::WalkingController(const robot::RobotModel& model,
                                      const WalkingSettings& settings, std::mt19937_64& rng)
     : model_(&model),
       settings_(settings),
+      dynamics_data_(model),
+      qvel_desired_previous_(Eigen::VectorXd::Zero(model.nv())),
+      qacc_desired_(Eigen::VectorXd::Zero(model.nv())),
+      feedforward_(Eigen::VectorXd::Zero(model.nv())),
       lip_params_{settings.com_height_m, settings.step_time_s},
       step_map_(lip::StepToStepMap(lip_params_)),
       kinematics_(model),
@@ -129,6 +135,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   last_ik_ = &ik_.Solve(kinematics_, targets, qpos_reference_);
   if (last_ik_->status != qp::QpStatus::kSolved) ++telemetry_.qp_failures;
   IntegrateReferences(last_ik_->qvel_desired, measured_q_);
+  ComputeFeedforward(last_ik_->qvel_desired);
   ComputeTorques(last_ik_->qvel_desired, measured_q_, measured_qdot_);
   return torque_;
 }
@@ -195,9 +202,16 @@ void WalkingController::SwitchStance() {
   // regulators learn from.
   telemetry_.last_error_x = sagittal_law_.Error(telemetry_.lip_x);
   telemetry_.last_error_y = frontal_law_.Error(telemetry_.lip_y, ToLipSide(telemetry_.stance));
-  const double mirror = telemetry_.stance == Side::kLeft ? -1.0 : 1.0;
+  // The error at the end of this stance was caused by the phi that placed this stance foot,
+  // i.e. the one evaluated during the PREVIOUS stance, on the other side: its output was mirrored
+  // with that stance's sign, so d e / d(network output) = mirror_previous * B. (Using this
+  // stance's sign, as before, ascended the gradient: the frontal phi ran to +-phi_max, narrowed
+  // every step to the minimum width and the CoM swayed +-0.05 m instead of +-0.11.)
+  const double mirror_previous = telemetry_.stance == Side::kLeft ? 1.0 : -1.0;
   if (settings_.adapt_sagittal) Learn(&sagittal_regulator_, telemetry_.last_error_x, 1.0);
-  if (settings_.adapt_frontal) Learn(&frontal_regulator_, telemetry_.last_error_y, mirror);
+  if (settings_.adapt_frontal) {
+    Learn(&frontal_regulator_, telemetry_.last_error_y, mirror_previous);
+  }
 
   const Side old_swing = robot::Other(telemetry_.stance);
   telemetry_.stance = old_swing;
@@ -284,8 +298,17 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
   targets->com_position_W = com_W;
   targets->com_position_W.z() = telemetry_.stance_foot_W.z() + settings_.com_height_m;
   targets->com_velocity_W = Eigen::Vector3d(telemetry_.lip_x.y(), telemetry_.lip_y.y(), 0.0);
-  const trajectory::SwingSample sample =
-      swing_.Evaluate(telemetry_.time_in_step_s - step_start_offset_s_);
+  const double swing_t_s = telemetry_.time_in_step_s - step_start_offset_s_;
+  trajectory::SwingSample sample = swing_.Evaluate(swing_t_s);
+  const double finish = std::clamp(settings_.swing_horizontal_finish_phase, 0.5, 1.0);
+  if (finish < 1.0) {
+    trajectory::SwingTrajectory horizontal = swing_;
+    horizontal.duration_s = finish * swing_.duration_s;
+    const trajectory::SwingSample fast = horizontal.Evaluate(swing_t_s);
+    sample.position_W.head<2>() = fast.position_W.head<2>();
+    sample.velocity_W.head<2>() = fast.velocity_W.head<2>();
+    sample.acceleration_W.head<2>() = fast.acceleration_W.head<2>();
+  }
   targets->swing_position_W = sample.position_W;
   telemetry_.swing_reference_W = sample.position_W;
   telemetry_.swing_foot_W =
@@ -317,6 +340,34 @@ void WalkingController::IntegrateReferences(const Eigen::VectorXd& qvel_desired,
       joint_reference_(a) = q(a);
     }
   }
+}
+
+void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired) {
+  // Desired acceleration: the low-passed rate of change of the IK's velocity (the QP solution
+  // is re-solved from the measured state every tick, so its raw difference is noisy).
+  if (has_previous_qvel_desired_) {
+    const double dt = settings_.control_dt_s;
+    const double alpha = dt / (dt + std::max(0.0, settings_.feedforward_acceleration_filter_s));
+    qacc_desired_ += alpha * ((qvel_desired - qvel_desired_previous_) / dt - qacc_desired_);
+  }
+  qvel_desired_previous_ = qvel_desired;
+  has_previous_qvel_desired_ = true;
+  feedforward_.setZero();
+  if (!settings_.swing_feedforward || telemetry_.mode != GaitMode::kStepping) return;
+  const mjModel& m = model_->mj();
+  mjData& d = dynamics_data_.mj();
+  for (int i = 0; i < m.nq; ++i) d.qpos[i] = qpos_(i);
+  for (int i = 0; i < m.nv; ++i) {
+    d.qvel[i] = qvel_(i);
+    d.qacc[i] = qacc_desired_(i);
+  }
+  mj_kinematics(&m, &d);
+  mj_comPos(&m, &d);
+  mj_comVel(&m, &d);
+  // For the swing leg's joints (no contact on that leg) these rows are exactly the torques that
+  // realize qddot_d given the base's motion; the stance leg's rows would need the contact force.
+  mj_rne(&m, &d, 1, d.qfrc_inverse);
+  for (int i = 0; i < m.nv; ++i) feedforward_(i) = settings_.feedforward_scale * d.qfrc_inverse[i];
 }
 
 const JointGains& WalkingController::GainsFor(int actuator) const {
@@ -364,8 +415,17 @@ void WalkingController::ComputeTorques(const Eigen::VectorXd& qvel_desired, cons
       continue;
     }
     if (on_stance_leg) kd *= kd_ramp;
+    bool on_swing_leg = false;
+    if (stepping) {
+      for (int j = 0; j < robot::kLegJointCount; ++j) {
+        if (model_->leg(robot::Other(stance), static_cast<robot::LegJoint>(j)).actuator_id == a) {
+          on_swing_leg = true;
+        }
+      }
+    }
+    const double feedforward = on_swing_leg ? feedforward_(joint.dof_address) : 0.0;
     const double tau = gains.kp_Nm_per_rad * (joint_reference_(a) - q(a)) +
-                       kd * (qvel_desired(joint.dof_address) - qdot(a));
+                       kd * (qvel_desired(joint.dof_address) - qdot(a)) + feedforward;
     const double limited = std::clamp(tau, -joint.torque_limit_Nm, joint.torque_limit_Nm);
     if (limited != tau) ++telemetry_.torque_saturations;
     torque_.torque_Nm(a) = limited;

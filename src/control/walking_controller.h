@@ -48,17 +48,37 @@ struct WalkingSettings {
   double com_height_m = 0.95;
   double swing_clearance_m = 0.09;
   double landing_depth_m = 0.003;
-  double touchdown_min_phase = 0.6;   // earliest contact-triggered switch, fraction of T
+  // Earliest contact-triggered switch, fraction of T. At 0.6 the swing foot's first contact
+  // (~0.83 T, while it was still 4-5 cm short of its target and the LIP prediction assumed T)
+  // ended the step: every step landed ~4 cm off the plan in the same direction, a mismatch
+  // xi = B * 4 cm that the deadbeat law turns into a -0.17 m/s bias, and the early load of a
+  // still-moving leg saturated the hips. Waiting for 0.95 T lets the foot finish its motion
+  // (a brief double support) and keeps the step time at what the LIP plans with.
+  double touchdown_min_phase = 0.95;
   double late_touchdown_phase = 1.3;  // switch without contact at this fraction of T
   double swing_target_freeze_phase = 0.85;  // the landing point stops moving after this phase
+  // The swing foot's horizontal motion runs on a faster clock than its vertical one and reaches
+  // the landing point at this fraction of the swing; the last part of the swing only lowers the
+  // foot. The foot then arrives over its target before it can touch (it touched at ~0.83 T
+  // while still 4-5 cm short), and the sideways / fore-aft motion is over before the impact.
+  double swing_horizontal_finish_phase = 0.7;
   double stand_s = 1.0;
   double step_in_place_s = 2.0;
   double command_acceleration_limit_mps2 = 0.5;  // rate limit on the velocity command
   // Footstep control.
-  bool adapt_sagittal = false;
+  // Sagittal adaptation on by default: the template alone walked at -0.14 m/s for a 0 command and
+  // 0.02 m/s for 0.2 (the deadbeat law leaves e_inf = (I + A + BK) xi for the robot/LIP
+  // mismatch xi); the regulator removes it (measured: -0.015 / 0.204 / 0.312 m/s for 0/0.2/0.3).
+  bool adapt_sagittal = true;
   bool adapt_frontal = true;
   VelocitySource velocity_source = VelocitySource::kAngularMomentum;
-  adaptation::RegulatorConfig regulator;
+  // phi_max 0.10 m: the sagittal mismatch to cancel is about 5-8 cm per step at 0.2-0.3 m/s
+  // (0.05 capped the correction: 0.12 m/s for a 0.2 command).
+  adaptation::RegulatorConfig regulator = [] {
+    adaptation::RegulatorConfig config;
+    config.phi_max_m = 0.10;
+    return config;
+  }();
   double max_step_length_m = 0.6;
   double min_step_width_m = 0.08;
   double max_step_width_m = 0.5;
@@ -73,6 +93,14 @@ struct WalkingSettings {
   JointGains ankle{200, 5};
   JointGains arm{100, 10};
   double stance_kd_ramp_s = 0.015;
+  // Feed-forward torque of the swing leg (and, while standing, of nothing): the rows of the
+  // inverse dynamics M(q) qddot_d + c(q, qdot) for the swing leg's joints, qddot_d the low-passed
+  // rate of change of the IK's qdot_d. Without it the PD alone must produce the torque that
+  // accelerates the 12.9 kg leg and holds it against gravity: at Kp 600 that costs about 0.05 rad
+  // of hip lag, 4-5 cm at the foot, and an early (and forward) touchdown.
+  bool swing_feedforward = true;
+  double feedforward_acceleration_filter_s = 0.01;  // time constant of the qddot_d low-pass
+  double feedforward_scale = 1.0;
   double damping_mode_kd_Nms_per_rad = 20.0;
 };
 
@@ -158,8 +186,15 @@ class WalkingController {
   Eigen::Vector2d LipVelocity() const;
   const JointGains& GainsFor(int actuator) const;
 
+  void ComputeFeedforward(const Eigen::VectorXd& qvel_desired);
+
   const robot::RobotModel* model_;
   WalkingSettings settings_;
+  robot::RobotData dynamics_data_;  // the controller's own mjData for the inverse dynamics
+  Eigen::VectorXd qvel_desired_previous_;
+  Eigen::VectorXd qacc_desired_;
+  Eigen::VectorXd feedforward_;  // nv
+  bool has_previous_qvel_desired_ = false;
   lip::LipParams lip_params_;
   lip::StepToStep step_map_;
   robot::Kinematics kinematics_;

@@ -73,6 +73,10 @@ class QpInverseKinematics {
                         const Eigen::Ref<const Eigen::VectorXd>& qpos_reference);
 
   const IkSettings& settings() const { return settings_; }
+  // The QP of the last Solve(), for benchmarks and tests that re-solve it.
+  const qp::DenseQpProblem& last_problem(bool double_support) const {
+    return double_support ? double_support_.problem : single_support_.problem;
+  }
   const Eigen::VectorXd& nominal_qpos() const { return nominal_qpos_; }
 
  private:

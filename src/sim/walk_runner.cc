@@ -65,7 +65,7 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     }
   }
   MujocoRobot robot(world);
-  std::mt19937_64 rng(scenario.seed);
+  std::mt19937_64 rng(scenario.regulator_seed);
   control::WalkingController controller(controller_model, settings, rng);
 
   std::ofstream log;

@@ -29,7 +29,8 @@ struct Disturbance {
 
 struct WalkScenario {
   double duration_s = 60.0;
-  std::uint64_t seed = 1;
+  std::uint64_t seed = 1;            // the simulation's own draws (none yet: noise comes later)
+  std::uint64_t regulator_seed = 7;  // the regulators' fixed input weights
   std::string model_path;  // empty: the shipped scene
   double log_rate_hz = 100.0;
   double friction = 1.0;

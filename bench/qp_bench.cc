@@ -1,0 +1,170 @@
+// Timing of DenseQpSolver::Solve() at the IK's size: n = 32, 6 equalities, bounds on all 32
+// variables, 8 general two-sided rows.
+//
+//   Cold/...      every solve starts from the equality-constrained minimum, cycling through 64
+//                 independent random problems.
+//   Warm/...      a sequence of 256 slowly changing problems (the data drift as they would from
+//                 one 1 ms IK tick to the next), each warm started from the previous solve.
+//   ColdOnSequence/... the same sequence solved cold, to isolate what the warm start saves.
+// The argument is 10x the gradient scale: 3 is lightly constrained (a handful of active
+// constraints, like the IK away from its limits), 100 heavily (a vertex solution with about n
+// active constraints, the worst case).
+//
+// Run: build-qp/bench/qp_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
+// and read the *_median rows.
+
+#include <benchmark/benchmark.h>
+
+#include <cmath>
+#include <limits>
+#include <random>
+#include <vector>
+
+#include <Eigen/Dense>
+
+#include "qp/dense_qp.h"
+
+namespace lipwalk::qp {
+namespace {
+
+constexpr int kVariables = 32;
+constexpr int kEqualities = 6;
+constexpr int kRows = 8;
+constexpr double kInf = std::numeric_limits<double>::infinity();
+
+Eigen::MatrixXd Gaussian(std::mt19937_64& rng, int rows, int cols) {
+  std::normal_distribution<double> normal(0.0, 1.0);
+  Eigen::MatrixXd m(rows, cols);
+  for (int c = 0; c < cols; ++c) {
+    for (int r = 0; r < rows; ++r) {
+      m(r, c) = normal(rng);
+    }
+  }
+  return m;
+}
+
+// The fixed part of a random feasible problem; Instance() moves it along a smooth path.
+struct ProblemFamily {
+  Eigen::MatrixXd hessian;
+  Eigen::MatrixXd eq_matrix;
+  Eigen::MatrixXd ineq_matrix;
+  Eigen::VectorXd center;      // the feasible point at phase 0
+  Eigen::VectorXd drift;       // how the feasible point moves with the phase
+  Eigen::VectorXd gradient;    // at phase 0
+  Eigen::VectorXd gradient_drift;
+  Eigen::VectorXd half_width;  // of each bound around the feasible point
+  Eigen::VectorXd row_half_width;
+
+  ProblemFamily(std::mt19937_64& rng, double gradient_scale) {
+    const Eigen::MatrixXd factor = Gaussian(rng, kVariables, kVariables);
+    hessian = factor * factor.transpose() / kVariables +
+              0.01 * Eigen::MatrixXd::Identity(kVariables, kVariables);
+    eq_matrix = Gaussian(rng, kEqualities, kVariables);
+    ineq_matrix = Gaussian(rng, kRows, kVariables);
+    std::uniform_real_distribution<double> unit(0.0, 1.0);
+    center.resize(kVariables);
+    drift.resize(kVariables);
+    half_width.resize(kVariables);
+    for (int i = 0; i < kVariables; ++i) {
+      center(i) = 2.0 * unit(rng) - 1.0;
+      drift(i) = 0.2 * (2.0 * unit(rng) - 1.0);
+      half_width(i) = 0.05 + unit(rng);
+    }
+    row_half_width.resize(kRows);
+    for (int j = 0; j < kRows; ++j) {
+      row_half_width(j) = 0.05 + unit(rng);
+    }
+    gradient = gradient_scale * Gaussian(rng, kVariables, 1);
+    gradient_drift = 0.1 * gradient_scale * Gaussian(rng, kVariables, 1);
+  }
+
+  void Instance(double phase, DenseQpProblem* problem) const {
+    const Eigen::VectorXd point = center + std::sin(phase) * drift;
+    problem->hessian = hessian;
+    problem->gradient = gradient + std::sin(1.3 * phase) * gradient_drift;
+    problem->eq_matrix = eq_matrix;
+    problem->eq_rhs = eq_matrix * point;
+    problem->lower = point - half_width;
+    problem->upper = point + half_width;
+    problem->ineq_matrix = ineq_matrix;
+    const Eigen::VectorXd row_values = ineq_matrix * point;
+    problem->ineq_lower = row_values - row_half_width;
+    problem->ineq_upper = row_values + row_half_width;
+    // One row one-sided, as a support-polygon or limit row would be.
+    problem->ineq_upper(0) = kInf;
+  }
+};
+
+double GradientScale(const benchmark::State& state) { return 0.1 * state.range(0); }
+
+void Cold(benchmark::State& state) {
+  std::mt19937_64 rng(1);
+  std::vector<DenseQpProblem> problems;
+  for (int k = 0; k < 64; ++k) {
+    problems.emplace_back(kVariables, kEqualities, kRows);
+    ProblemFamily(rng, GradientScale(state)).Instance(0.0, &problems.back());
+  }
+  DenseQpSolver solver(kVariables, kEqualities, kRows);
+  std::size_t next = 0;
+  double iterations = 0.0;
+  double active = 0.0;
+  for (auto _ : state) {
+    const QpResult result = solver.Solve(problems[next], QpStart::kCold);
+    benchmark::DoNotOptimize(result);
+    if (result.status != QpStatus::kSolved) {
+      state.SkipWithError("not solved");
+      break;
+    }
+    iterations += result.iterations;
+    active += result.active_set_size;
+    next = (next + 1) % problems.size();
+  }
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["active"] = benchmark::Counter(active, benchmark::Counter::kAvgIterations);
+}
+
+// 256 ticks of one family; the phase step makes the data move by a few percent of its range per
+// tick, like the IK's Jacobians and targets at 1 kHz.
+std::vector<DenseQpProblem> Sequence(double gradient_scale) {
+  std::mt19937_64 rng(2);
+  const ProblemFamily family(rng, gradient_scale);
+  std::vector<DenseQpProblem> problems;
+  for (int k = 0; k < 256; ++k) {
+    problems.emplace_back(kVariables, kEqualities, kRows);
+    family.Instance(0.01 * k, &problems.back());
+  }
+  return problems;
+}
+
+void SolveSequence(benchmark::State& state, QpStart start) {
+  const std::vector<DenseQpProblem> problems = Sequence(GradientScale(state));
+  DenseQpSolver solver(kVariables, kEqualities, kRows);
+  solver.Solve(problems.front(), QpStart::kCold);
+  std::size_t next = 1;
+  double iterations = 0.0;
+  double active = 0.0;
+  for (auto _ : state) {
+    const QpResult result = solver.Solve(problems[next], start);
+    benchmark::DoNotOptimize(result);
+    if (result.status != QpStatus::kSolved) {
+      state.SkipWithError("not solved");
+      break;
+    }
+    iterations += result.iterations;
+    active += result.active_set_size;
+    // Wrapping around is one jump in 256 solves, which the medians do not see.
+    next = (next + 1) % problems.size();
+  }
+  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
+  state.counters["active"] = benchmark::Counter(active, benchmark::Counter::kAvgIterations);
+}
+
+void Warm(benchmark::State& state) { SolveSequence(state, QpStart::kWarm); }
+void ColdOnSequence(benchmark::State& state) { SolveSequence(state, QpStart::kCold); }
+
+BENCHMARK(Cold)->Arg(3)->Arg(100);
+BENCHMARK(Warm)->Arg(3)->Arg(100);
+BENCHMARK(ColdOnSequence)->Arg(3)->Arg(100);
+
+}  // namespace
+}  // namespace lipwalk::qp

@@ -1,0 +1,75 @@
+# The default demo (what `lipwalk walk` runs with no --config): stand, step in place, then walk
+# forward at 0.1 and 0.2 m/s; 30 s. Every key is listed with its default, so this file is also
+# the reference of the format: a key left out of a configuration takes the value shown here.
+# Units are in the key names; the comments give the allowed values.
+
+sim:
+  duration_s: 30          # (0, 3600]; the default is 60, the demo is shorter
+  seed: 1                 # integer >= 0; seeds every random draw of the run
+  model: ""               # scene MJCF path; empty: the shipped models/scene.xml
+  log_rate_hz: 100        # rows per second of log.csv, [10, 1000]
+  friction: 1.0           # floor sliding friction coefficient, [0.05, 3]
+
+# Piecewise-constant velocity command: each entry holds from t_s (simulated time) until the next;
+# sorted by t_s. vx [-1.5, 1.5], vy [-0.6, 0.6] (+y left); yaw_rate_radps must be 0 (no turning
+# yet). The first 3 s are the start-up (gait.stand_s, gait.step_in_place_s) whatever the command.
+command:
+  - {t_s: 0.0, vx_mps: 0.0, vy_mps: 0.0, yaw_rate_radps: 0.0}
+  - {t_s: 3.0, vx_mps: 0.1, vy_mps: 0.0, yaw_rate_radps: 0.0}
+  - {t_s: 15.0, vx_mps: 0.2, vy_mps: 0.0, yaw_rate_radps: 0.0}
+
+# External forces on the torso, world frame: |force components| <= 2000 N, duration (0, 5] s.
+# For example: - {t_s: 20.0, force_N: [0.0, 50.0, 0.0], duration_s: 0.1}
+disturbances: []
+
+gait:
+  step_time_s: 0.3          # step duration T, [0.2, 0.6]
+  step_width_m: 0.22        # nominal step width, [0.1, 0.4]
+  com_height_m: 0.95        # LIP height z0, [0.6, 1.1]
+  swing_clearance_m: 0.09   # swing foot apex, [0.02, 0.25]
+  landing_depth_m: 0.003    # swing target below the floor, [0, 0.03]
+  touchdown_min_phase: 0.6  # earliest stance switch on contact, fraction of T, [0.3, 1]
+  late_touchdown_phase: 1.3 # switch without contact at this fraction of T, [1, 2]
+  stand_s: 1.0              # balance before stepping, [0, 10]
+  step_in_place_s: 2.0      # stepping in place before the command applies, [0, 30]
+
+footstep:
+  sagittal: {adapt: false}  # neural regulator on the sagittal footstep
+  frontal: {adapt: true}    # neural regulator on the frontal footstep
+  velocity_source: angular_momentum  # angular_momentum | com_velocity
+
+regulator:
+  hidden_units: 16          # integer in [1, 64]
+  learning_rate: 1.0e-4     # [0, 0.01]
+  output_limit_m: 0.1       # bound on the footstep correction, [0, 0.3]
+  seed: 7                   # initial weights, integer >= 0
+
+# QP inverse kinematics: task weights in [0, 1e6], task gains in 1/s in [0, 1000].
+ik:
+  reference_integration: previous_reference  # previous_reference | measured
+  com_height_weight: 100
+  com_height_gain: 10
+  com_xy_weight: 1
+  com_xy_gain: 1
+  com_xy_weight_standing: 100
+  com_xy_gain_standing: 5
+  torso_weight: 100
+  torso_gain: 20
+  swing_position_weight: 100
+  swing_position_gain: 30
+  swing_orientation_weight: 30
+  swing_orientation_gain: 20
+  posture_weight: 0.01
+  arm_posture_weight: 1
+  damping: 1.0e-3
+  max_reference_offset_rad: 0.5  # clamp on |q_d - q|, (0, 2]
+
+# Joint PD: kp in Nm/rad [0, 5000], kd in Nm s/rad [0, 500].
+pd:
+  hip_roll: {kp: 500, kd: 100}
+  hip_yaw: {kp: 300, kd: 10}
+  hip_pitch: {kp: 600, kd: 100}
+  knee: {kp: 600, kd: 100}
+  ankle: {kp: 200, kd: 5}   # swing ankle; the stance ankle gets zero torque
+  arm: {kp: 100, kd: 10}
+  stance_kd_ramp_s: 0.015   # the new stance leg's Kd ramps from 0 over this time, [0, 0.1]

@@ -1,0 +1,86 @@
+// `lipwalk walk`: the main job. Loads the configuration (or the demo profile), runs the robot in
+// MuJoCo under the walking controller, writes log.csv, summary.json and the effective
+// config.yaml to the output folder.
+
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "app/commands.h"
+#include "app/walk_setup.h"
+#include "common/error.h"
+#include "config/walk_config.h"
+#include "sim/walk_runner.h"
+
+namespace lipwalk::app {
+namespace {
+
+struct WalkOptions {
+  std::string config_path;
+  std::string out_dir = "out/walk";
+  std::vector<std::string> overrides;
+  double duration_s = 0.0;  // 0: as configured
+  bool quiet = false;
+};
+
+int RunWalkCommand(const WalkOptions& options) {
+  config::WalkConfig walk_config = options.config_path.empty()
+                                       ? config::DemoConfig()
+                                       : config::LoadWalkConfig(options.config_path);
+  for (const std::string& assignment : options.overrides) {
+    config::ApplyOverride(walk_config, assignment, "--set " + assignment);
+  }
+  if (options.duration_s > 0.0) {
+    config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(options.duration_s),
+                          "--duration");
+  }
+  std::error_code error;
+  std::filesystem::create_directories(options.out_dir, error);
+  if (error) {
+    throw InputError("--out '" + options.out_dir + "': cannot create the folder: " +
+                     error.message());
+  }
+  {
+    std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
+    if (!effective) throw InputError("--out '" + options.out_dir + "': folder is not writable");
+    effective << "# The effective configuration of this run (defaults filled in).\n"
+              << config::ToYaml(walk_config);
+  }
+  sim::RunOptions run_options;
+  run_options.out_dir = options.out_dir;
+  run_options.progress = !options.quiet;
+  const sim::WalkSummary summary =
+      sim::RunWalk(ToScenario(walk_config), ToWalkingSettings(walk_config), run_options);
+  std::cout << sim::SummaryJson(summary) << "\n";
+  if (!options.quiet) {
+    std::cerr << "lipwalk: wrote " << options.out_dir << "/{log.csv,summary.json,config.yaml}"
+              << (summary.fell ? "; the robot FELL" : "; no fall") << "\n";
+  }
+  return summary.fell ? 3 : 0;
+}
+
+}  // namespace
+
+void RegisterWalkCommand(CLI::App& app) {
+  auto options = std::make_shared<WalkOptions>();
+  CLI::App* walk = app.add_subcommand(
+      "walk", "Walk the Digit-like robot in MuJoCo (default: the demo profile). Exit code 3 if "
+              "it fell.");
+  walk->add_option("--config", options->config_path, "YAML configuration (see configs/)")
+      ->check(CLI::ExistingFile);
+  walk->add_option("--out", options->out_dir, "output folder")->capture_default_str();
+  walk->add_option("--set", options->overrides,
+                   "override one key, e.g. --set gait.step_time_s=0.32 (repeatable)");
+  walk->add_option("--duration", options->duration_s, "simulated seconds (overrides sim.duration_s)")
+      ->check(CLI::PositiveNumber);
+  walk->add_flag("--quiet", options->quiet, "no progress lines");
+  walk->callback([options]() {
+    const int code = RunWalkCommand(*options);
+    if (code != 0) throw CLI::RuntimeError(code);
+  });
+}
+
+}  // namespace lipwalk::app

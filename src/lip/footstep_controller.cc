@@ -1,0 +1,33 @@
+#include "lip/footstep_controller.h"
+
+#include <algorithm>
+
+namespace lipwalk::lip {
+
+Eigen::Vector2d PredictPreImpact(const LipParams& params, const Eigen::Vector2d& x_now,
+                                 double t_into_step_s) {
+  const double remaining_s = std::max(params.step_time_s - t_into_step_s, 0.0);
+  return Propagator(params, remaining_s) * x_now;
+}
+
+SagittalFootstepLaw SagittalFootstepLaw::Make(const LipParams& params, double vd_x_mps) {
+  return Make(params, vd_x_mps, DeadbeatGain(params));
+}
+
+SagittalFootstepLaw SagittalFootstepLaw::Make(const LipParams& params, double vd_x_mps,
+                                              const Eigen::RowVector2d& K) {
+  const P1Target target = P1TargetFor(params, vd_x_mps);
+  return SagittalFootstepLaw{K, target.x_star, target.u_star_m};
+}
+
+FrontalFootstepLaw FrontalFootstepLaw::Make(const LipParams& params, double vd_y_mps,
+                                            double width_m) {
+  return Make(params, vd_y_mps, width_m, DeadbeatGain(params));
+}
+
+FrontalFootstepLaw FrontalFootstepLaw::Make(const LipParams& params, double vd_y_mps,
+                                            double width_m, const Eigen::RowVector2d& K) {
+  return FrontalFootstepLaw{K, P2TargetsFor(params, vd_y_mps, width_m)};
+}
+
+}  // namespace lipwalk::lip

@@ -1,0 +1,161 @@
+// DenseQpSolver::Solve() allocates no heap memory, on every path (cold, warm, each failure).
+//
+// Counting operator new alone would miss Eigen, whose dynamic matrices allocate with malloc: this
+// file interposes the C allocator itself (operator new ends in malloc too), forwarding to glibc's
+// own entry points. It defines malloc, so it must stay the only file of test_qp that does. Under
+// a sanitizer, which interposes malloc itself, the tests skip.
+
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <cstddef>
+#include <limits>
+#include <memory>
+#include <random>
+
+#include "qp/dense_qp.h"
+#include "qp_testing.h"
+
+#if defined(__SANITIZE_ADDRESS__)
+#define LIPWALK_QP_NO_MALLOC_COUNTER 1
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
+#define LIPWALK_QP_NO_MALLOC_COUNTER 1
+#endif
+#endif
+#if !defined(__GLIBC__)
+#define LIPWALK_QP_NO_MALLOC_COUNTER 1
+#endif
+
+namespace {
+
+std::atomic<long> g_allocations{0};
+
+}  // namespace
+
+#ifndef LIPWALK_QP_NO_MALLOC_COUNTER
+extern "C" {
+void* __libc_malloc(std::size_t size);
+void* __libc_calloc(std::size_t count, std::size_t size);
+void* __libc_realloc(void* pointer, std::size_t size);
+void* __libc_memalign(std::size_t alignment, std::size_t size);
+
+void* malloc(std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_malloc(size);
+}
+void* calloc(std::size_t count, std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_calloc(count, size);
+}
+void* realloc(void* pointer, std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_realloc(pointer, size);
+}
+void* memalign(std::size_t alignment, std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  return __libc_memalign(alignment, size);
+}
+int posix_memalign(void** pointer, std::size_t alignment, std::size_t size) noexcept {
+  g_allocations.fetch_add(1, std::memory_order_relaxed);
+  *pointer = __libc_memalign(alignment, size);
+  return *pointer == nullptr ? 12 /* ENOMEM */ : 0;
+}
+}
+#endif
+
+namespace lipwalk::qp {
+namespace {
+
+using testing::RandomFeasibleProblem;
+using testing::RandomProblemShape;
+
+// Opaque to the optimizer, so that the allocations of the counter's own test are not elided.
+void Escape(const void* pointer) { asm volatile("" : : "g"(pointer) : "memory"); }
+
+long AllocationsDuring(DenseQpSolver& solver, const DenseQpProblem& problem, QpStart start,
+                       QpResult* result) {
+  const long before = g_allocations.load();
+  *result = solver.Solve(problem, start);
+  return g_allocations.load() - before;
+}
+
+TEST(DenseQpAllocationTest, CounterSeesEigenAndOperatorNew) {
+#ifdef LIPWALK_QP_NO_MALLOC_COUNTER
+  GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
+#endif
+  long before = g_allocations.load();
+  {
+    Eigen::VectorXd vector(64);
+    Escape(vector.data());
+  }
+  EXPECT_GT(g_allocations.load() - before, 0);
+  before = g_allocations.load();
+  {
+    const auto owned = std::make_unique<int>(1);
+    Escape(owned.get());
+  }
+  EXPECT_GT(g_allocations.load() - before, 0);
+}
+
+TEST(DenseQpAllocationTest, SolveAllocatesNothingOnAnyPath) {
+#ifdef LIPWALK_QP_NO_MALLOC_COUNTER
+  GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
+#endif
+  std::mt19937_64 rng(53);
+  RandomProblemShape shape;
+  shape.num_variables = 32;
+  shape.num_equalities = 6;
+  shape.num_inequalities = 8;
+  const int n = shape.num_variables;
+  const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
+  DenseQpProblem next = problem;
+  next.gradient *= 1.01;
+  DenseQpProblem infeasible = problem;
+  infeasible.eq_matrix.row(1) = infeasible.eq_matrix.row(0);
+  DenseQpProblem non_convex = problem;
+  non_convex.hessian(0, 0) = -1.0;
+  DenseQpProblem invalid = problem;
+  invalid.gradient(3) = std::numeric_limits<double>::quiet_NaN();
+  DenseQpProblem wrong_size(n + 1, shape.num_equalities, shape.num_inequalities);
+
+  DenseQpSolver solver(n, shape.num_equalities, shape.num_inequalities);
+  QpOptions few;
+  few.max_iterations = 2;
+  DenseQpSolver limited(n, shape.num_equalities, shape.num_inequalities, few);
+  QpResult result;
+
+  EXPECT_EQ(AllocationsDuring(solver, problem, QpStart::kCold, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kSolved);
+  EXPECT_EQ(AllocationsDuring(solver, next, QpStart::kWarm, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kSolved);
+  EXPECT_EQ(AllocationsDuring(solver, infeasible, QpStart::kWarm, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kInfeasible);
+  EXPECT_EQ(AllocationsDuring(solver, non_convex, QpStart::kWarm, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kNonConvex);
+  EXPECT_EQ(AllocationsDuring(solver, invalid, QpStart::kWarm, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kInvalidInput);
+  EXPECT_EQ(AllocationsDuring(solver, wrong_size, QpStart::kWarm, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kInvalidInput);
+  EXPECT_EQ(AllocationsDuring(limited, problem, QpStart::kCold, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kIterationLimit);
+
+  // Sizes without equalities or general rows take other branches.
+  DenseQpProblem bounds_only(n, 0, 0);
+  bounds_only.hessian = problem.hessian;
+  bounds_only.gradient = problem.gradient;
+  bounds_only.lower = problem.lower;
+  bounds_only.upper = problem.upper;
+  DenseQpSolver bounds_solver(n, 0, 0);
+  EXPECT_EQ(AllocationsDuring(bounds_solver, bounds_only, QpStart::kCold, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kSolved);
+  EXPECT_EQ(AllocationsDuring(bounds_solver, bounds_only, QpStart::kWarm, &result), 0);
+  EXPECT_EQ(result.status, QpStatus::kSolved);
+}
+
+}  // namespace
+}  // namespace lipwalk::qp

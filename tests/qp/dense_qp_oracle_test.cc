@@ -1,0 +1,133 @@
+// The property of the solver on random IK-size problems: its answer satisfies the KKT conditions
+// (which, the problem being strictly convex, make it the unique minimizer) and agrees with an
+// independent solver, ALGLIB's dense interior-point method.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdio>
+#include <random>
+
+#include "qp/dense_qp.h"
+#include "qp_testing.h"
+
+namespace lipwalk::qp {
+namespace {
+
+using testing::CheckKkt;
+using testing::KktResiduals;
+using testing::OracleAnswer;
+using testing::RandomFeasibleProblem;
+using testing::RandomProblemShape;
+using testing::SolveWithAlglib;
+using testing::UniformInt;
+
+// Tolerances, and why:
+//   - KKT residuals (scaled as in qp_testing.h): our solution comes from a backward-stable
+//     factorization of the final working set, so they sit at rounding level times the
+//     conditioning (cond H <= 1e4 here); 1e-8 leaves a wide margin and still fails any wrong
+//     working set, whose residuals are O(1).
+//   - Objective: ALGLIB's IPM stops at relative primal/dual infeasibility and gap 1e-11; its
+//     objective is then within about that of the optimum, ours within rounding. 1e-7 relative
+//     is loose against both and tight against a wrong answer (a wrong active set moves the
+//     objective by O(1) in these problems).
+//   - Solution: strict convexity bounds |x - x*|^2 <= 2 (f(x) - f*) / lambda_min(H); with
+//     lambda_min >= 1e-2 and the IPM's gap, 1e-5 is a safe bound on the difference.
+constexpr double kKktTolerance = 1e-8;
+constexpr double kObjectiveTolerance = 1e-7;
+constexpr double kSolutionTolerance = 1e-5;
+
+struct Statistics {
+  int solved = 0;
+  double worst_objective = 0.0;
+  double worst_solution = 0.0;
+  double worst_kkt = 0.0;
+  int max_iterations = 0;
+  int max_active = 0;
+};
+
+void CheckAgainstOracle(const DenseQpProblem& problem, DenseQpSolver& solver, QpStart start,
+                        Statistics* statistics) {
+  const QpResult result = solver.Solve(problem, start);
+  ASSERT_EQ(result.status, QpStatus::kSolved) << ToString(result.status);
+  const KktResiduals kkt = CheckKkt(problem, solver);
+  EXPECT_LE(kkt.primal, kKktTolerance);
+  EXPECT_LE(kkt.stationarity, kKktTolerance);
+  EXPECT_LE(kkt.complementarity, kKktTolerance);
+
+  const OracleAnswer oracle = SolveWithAlglib(problem);
+  ASSERT_GT(oracle.termination_type, 0);
+  const double objective_error =
+      std::abs(result.objective - oracle.objective) / (1.0 + std::abs(oracle.objective));
+  const double solution_error = (solver.solution() - oracle.x).lpNorm<Eigen::Infinity>() /
+                                (1.0 + oracle.x.lpNorm<Eigen::Infinity>());
+  EXPECT_LE(objective_error, kObjectiveTolerance);
+  EXPECT_LE(solution_error, kSolutionTolerance);
+  EXPECT_NEAR(result.objective, testing::Objective(problem, solver.solution()),
+              1e-12 * (1.0 + std::abs(result.objective)));
+
+  ++statistics->solved;
+  statistics->worst_objective = std::max(statistics->worst_objective, objective_error);
+  statistics->worst_solution = std::max(statistics->worst_solution, solution_error);
+  statistics->worst_kkt = std::max(
+      {statistics->worst_kkt, kkt.primal, kkt.stationarity, kkt.complementarity});
+  statistics->max_iterations = std::max(statistics->max_iterations, result.iterations);
+  statistics->max_active = std::max(statistics->max_active, result.active_set_size);
+}
+
+void Report(const char* name, const Statistics& statistics) {
+  std::printf(
+      "%s: %d solved; worst objective %.1e, solution %.1e, KKT %.1e; max iterations %d, max "
+      "active %d\n",
+      name, statistics.solved, statistics.worst_objective, statistics.worst_solution,
+      statistics.worst_kkt, statistics.max_iterations, statistics.max_active);
+}
+
+// 1000 problems of IK size: 30-40 variables, 6-12 equalities, bounds on every variable, 0-20
+// general rows; each size gets its own solver, as the IK would have.
+TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
+  std::mt19937_64 rng(20240603);
+  Statistics statistics;
+  for (int trial = 0; trial < 1000; ++trial) {
+    RandomProblemShape shape;
+    shape.num_variables = UniformInt(rng, 30, 40);
+    shape.num_equalities = UniformInt(rng, 6, 12);
+    shape.num_inequalities = UniformInt(rng, 0, 20);
+    const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
+    DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
+    SCOPED_TRACE(trial);
+    CheckAgainstOracle(problem, solver, QpStart::kCold, &statistics);
+    if (::testing::Test::HasFailure()) {
+      break;
+    }
+  }
+  Report("random IK-size", statistics);
+}
+
+// The same property with the badly conditioned Hessians of weighted IK tasks (cond up to 1e8)
+// and small gradients (few constraints active), to cover both ends.
+TEST(DenseQpOracleTest, IllConditionedAndLightlyConstrainedProblemsAgree) {
+  std::mt19937_64 rng(77);
+  Statistics statistics;
+  for (int trial = 0; trial < 100; ++trial) {
+    RandomProblemShape shape;
+    shape.num_variables = UniformInt(rng, 30, 40);
+    shape.num_equalities = UniformInt(rng, 6, 12);
+    shape.num_inequalities = UniformInt(rng, 0, 20);
+    const bool ill_conditioned = trial % 2 == 0;
+    shape.min_eigenvalue_log10 = ill_conditioned ? -4.0 : -1.0;
+    shape.max_eigenvalue_log10 = ill_conditioned ? 4.0 : 1.0;
+    shape.gradient_scale = ill_conditioned ? 10.0 : 0.1;
+    const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
+    DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
+    SCOPED_TRACE(trial);
+    CheckAgainstOracle(problem, solver, QpStart::kCold, &statistics);
+    if (::testing::Test::HasFailure()) {
+      break;
+    }
+  }
+  Report("conditioning", statistics);
+}
+
+}  // namespace
+}  // namespace lipwalk::qp
