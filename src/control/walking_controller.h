@@ -66,11 +66,18 @@ struct WalkingSettings {
   double step_in_place_s = 2.0;
   double command_acceleration_limit_mps2 = 0.5;  // rate limit on the velocity command
   // Footstep control.
-  // Sagittal adaptation on by default: the template alone walked at -0.14 m/s for a 0 command and
-  // 0.02 m/s for 0.2 (the deadbeat law leaves e_inf = (I + A + BK) xi for the robot/LIP
-  // mismatch xi); the regulator removes it (measured: -0.015 / 0.204 / 0.312 m/s for 0/0.2/0.3).
+  // Sagittal adaptation on by default: the template alone (with the defaults below) walks at
+  // -0.035 m/s for a 0 command and 0.106 m/s for 0.2 (the deadbeat law leaves
+  // e_inf = (I + A + BK) xi for the robot/LIP mismatch xi); with the regulator: -0.003 / 0.156 /
+  // 0.208 / 0.261 / 0.313 m/s for 0 / 0.15 / 0.2 / 0.25 / 0.3 (last 10 s of 20 s segments).
   bool adapt_sagittal = true;
   bool adapt_frontal = true;
+  // Weights (on p, on v) of the sagittal pre-impact error the regulator descends, |diag(w) e|^2.
+  // One correction per step cannot null both components of a mismatch outside span(B); the
+  // compromise of equal weights left a -0.006 m/s walk with a zero command (0.36 m a minute).
+  // Measured at a zero command over 40 s: (1, 1) -0.0055 m/s, (0, 1) -0.012, (1, 0) +0.077,
+  // (1.1, 1) -0.004, (1.2, 1) -0.003 m/s.
+  Eigen::Vector2d sagittal_error_weights{1.2, 1.0};
   VelocitySource velocity_source = VelocitySource::kAngularMomentum;
   // phi_max 0.10 m: the sagittal mismatch to cancel is about 5-8 cm per step at 0.2-0.3 m/s
   // (0.05 capped the correction: 0.12 m/s for a 0.2 command).
