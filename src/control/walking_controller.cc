@@ -191,6 +191,9 @@ double WalkingController::Regulate(PlaneRegulator* regulator, bool enabled,
 void WalkingController::Learn(PlaneRegulator* regulator, const Eigen::Vector2d& error,
                               double mirror) {
   if (regulator->has_last_step) {
+    // The one-step sensitivity B, as in the notes. On the template plant the steady-state
+    // direction (I - A - B K)^{-1} B reaches the exact floor (tests/lip), but on the robot it
+    // measured worse: 60 s in place drifted 0.65 m against 0.24 m, lateral ||e|| 0.070 vs 0.057.
     regulator->network.Learn(regulator->hidden_last_step, mirror * error, step_map_.B);
   }
   regulator->hidden_last_step = regulator->hidden_this_step;
