@@ -28,20 +28,21 @@ gait:
   com_height_m: 0.95        # LIP height z0, [0.6, 1.1]
   swing_clearance_m: 0.09   # swing foot apex, [0.02, 0.25]
   landing_depth_m: 0.003    # swing target below the floor, [0, 0.03]
-  touchdown_min_phase: 0.6  # earliest stance switch on contact, fraction of T, [0.3, 1]
+  touchdown_min_phase: 0.95 # earliest stance switch on contact, fraction of T, [0.3, 1]
+  swing_horizontal_finish_phase: 0.7  # swing foot's horizontal motion done at, x T, [0.3, 1]
   late_touchdown_phase: 1.3 # switch without contact at this fraction of T, [1, 2]
   stand_s: 1.0              # balance before stepping, [0, 10]
   step_in_place_s: 2.0      # stepping in place before the command applies, [0, 30]
 
 footstep:
-  sagittal: {adapt: false}  # neural regulator on the sagittal footstep
+  sagittal: {adapt: true}   # neural regulator on the sagittal footstep
   frontal: {adapt: true}    # neural regulator on the frontal footstep
   velocity_source: angular_momentum  # angular_momentum | com_velocity
 
 regulator:
-  hidden_units: 16          # integer in [1, 64]
-  learning_rate: 1.0e-4     # [0, 0.01]
-  output_limit_m: 0.1       # bound on the footstep correction, [0, 0.3]
+  hidden_units: 24          # integer in [1, 64]
+  learning_rate: 0.2        # normalized step: fraction of the one-step correction, [0, 0.5]
+  output_limit_m: 0.1       # bound on the footstep correction, (0, 0.5]
   seed: 7                   # initial weights, integer >= 0
 
 # QP inverse kinematics: task weights in [0, 1e6], task gains in 1/s in [0, 1000].

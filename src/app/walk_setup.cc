@@ -18,6 +18,7 @@ control::WalkingSettings ToWalkingSettings(const config::WalkConfig& config) {
   s.swing_clearance_m = gait.swing_clearance_m;
   s.landing_depth_m = gait.landing_depth_m;
   s.touchdown_min_phase = gait.touchdown_min_phase;
+  s.swing_horizontal_finish_phase = gait.swing_horizontal_finish_phase;
   s.late_touchdown_phase = gait.late_touchdown_phase;
   s.stand_s = gait.stand_s;
   s.step_in_place_s = gait.step_in_place_s;

@@ -89,6 +89,8 @@ const Schema<GaitConfig>& SchemaOf() {
              "swing target below the floor"),
       Number("touchdown_min_phase", &S::touchdown_min_phase, Closed(0.3, 1.0),
              "earliest switch on contact, x T"),
+      Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase,
+             Closed(0.3, 1.0), "swing foot's horizontal motion done at, x T"),
       Number("late_touchdown_phase", &S::late_touchdown_phase, Closed(1.0, 2.0),
              "switch anyway, x T"),
       Number("stand_s", &S::stand_s, Closed(0.0, 10.0), "balance before stepping"),
@@ -124,8 +126,9 @@ const Schema<RegulatorConfig>& SchemaOf() {
   using S = RegulatorConfig;
   static const Schema<S> schema{Style::kBlock, {
       Int("hidden_units", &S::hidden_units, 1, 64, "neurons in the hidden layer"),
-      Number("learning_rate", &S::learning_rate, Closed(0.0, 1e-2), "online learning rate"),
-      Number("output_limit_m", &S::output_limit_m, Closed(0.0, 0.3),
+      Number("learning_rate", &S::learning_rate, Closed(0.0, 0.5),
+             "normalized learning rate: fraction of the one-step least-squares correction"),
+      Number("output_limit_m", &S::output_limit_m, OpenClosed(0.0, 0.5),
              "bound on the footstep correction"),
       Int("seed", &S::seed, 0, kAnySeed, "initial weights"),
   }};

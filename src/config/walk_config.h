@@ -44,7 +44,11 @@ struct GaitConfig {
   double com_height_m = 0.95;  // LIP z0
   double swing_clearance_m = 0.09;
   double landing_depth_m = 0.003;      // the swing target ends this far below the floor
-  double touchdown_min_phase = 0.6;    // earliest stance switch on contact, fraction of T
+  // Earliest stance switch on contact, fraction of T. The swing foot first brushes the floor
+  // near 0.83 T, still short of its target: switching then made every step land short and early,
+  // which the deadbeat law turns into a persistent -0.17 m/s error. 0.95 T waits for the landing.
+  double touchdown_min_phase = 0.95;
+  double swing_horizontal_finish_phase = 0.7;  // the last part of the swing only lowers the foot
   double late_touchdown_phase = 1.3;   // switch without contact at this fraction of T
   double stand_s = 1.0;                // balance before stepping
   double step_in_place_s = 2.0;        // stepping in place before the command applies
@@ -59,14 +63,15 @@ struct PlaneAdaptation {
 enum class VelocitySource { kAngularMomentum, kComVelocity };
 
 struct FootstepConfig {
-  PlaneAdaptation sagittal{false};
+  // Sagittal adaptation is on: it removes the template's speed undershoot (the notes' finding).
+  PlaneAdaptation sagittal{true};
   PlaneAdaptation frontal{true};
   VelocitySource velocity_source = VelocitySource::kAngularMomentum;
 };
 
 struct RegulatorConfig {
-  int hidden_units = 16;
-  double learning_rate = 1.0e-4;
+  int hidden_units = 24;
+  double learning_rate = 0.2;   // normalized: see src/adaptation/neural_regulator.h
   double output_limit_m = 0.1;  // bound on the regulator's footstep correction
   std::uint64_t seed = 7;       // initial weights
 };

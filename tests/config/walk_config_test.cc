@@ -62,15 +62,16 @@ TEST(WalkConfigDefaults, AreTheDocumentedValues) {
   EXPECT_EQ(c.gait.com_height_m, 0.95);
   EXPECT_EQ(c.gait.swing_clearance_m, 0.09);
   EXPECT_EQ(c.gait.landing_depth_m, 0.003);
-  EXPECT_EQ(c.gait.touchdown_min_phase, 0.6);
+  EXPECT_EQ(c.gait.touchdown_min_phase, 0.95);
+  EXPECT_EQ(c.gait.swing_horizontal_finish_phase, 0.7);
   EXPECT_EQ(c.gait.late_touchdown_phase, 1.3);
   EXPECT_EQ(c.gait.stand_s, 1.0);
   EXPECT_EQ(c.gait.step_in_place_s, 2.0);
-  EXPECT_FALSE(c.footstep.sagittal.adapt);
+  EXPECT_TRUE(c.footstep.sagittal.adapt);
   EXPECT_TRUE(c.footstep.frontal.adapt);
   EXPECT_EQ(c.footstep.velocity_source, VelocitySource::kAngularMomentum);
-  EXPECT_EQ(c.regulator.hidden_units, 16);
-  EXPECT_EQ(c.regulator.learning_rate, 1.0e-4);
+  EXPECT_EQ(c.regulator.hidden_units, 24);
+  EXPECT_EQ(c.regulator.learning_rate, 0.2);
   EXPECT_EQ(c.regulator.output_limit_m, 0.1);
   EXPECT_EQ(c.regulator.seed, 7u);
   EXPECT_EQ(c.ik.reference_integration, ReferenceIntegration::kPreviousReference);
@@ -243,7 +244,7 @@ TEST(WalkConfigKeys, ListsEveryKeyOnceWithItsDefault) {
     ApplyOverride(config, key.path + "=" + key.default_value, "--set");
     EXPECT_EQ(config, WalkConfig{}) << key.path;
   }
-  EXPECT_EQ(keys.size(), 5u + 2u + 9u + 3u + 4u + 17u + 13u);
+  EXPECT_EQ(keys.size(), 5u + 2u + 10u + 3u + 4u + 17u + 13u);
   EXPECT_EQ(paths.count("gait.step_time_s"), 1u);
   EXPECT_EQ(paths.count("pd.hip_roll.kp"), 1u);
   EXPECT_EQ(paths.count("footstep.frontal.adapt"), 1u);
@@ -507,7 +508,8 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
   EXPECT_EQ(error("gait.step_tme_s=0.3"),
             "--set: gait.step_tme_s: unknown key (did you mean step_time_s?); the keys of gait "
             "are: step_time_s, step_width_m, com_height_m, swing_clearance_m, landing_depth_m, "
-            "touchdown_min_phase, late_touchdown_phase, stand_s, step_in_place_s");
+            "touchdown_min_phase, swing_horizontal_finish_phase, late_touchdown_phase, stand_s, "
+            "step_in_place_s");
   EXPECT_EQ(error("sim.duration_s=abc"),
             "--set: sim.duration_s: expected a number, got \"abc\"");
   EXPECT_EQ(error("sim.duration_s=0"), "--set: sim.duration_s: 0 is out of range (0, 3600]");
