@@ -23,6 +23,7 @@ find_package(mujoco REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(glfw3 3.3 REQUIRED)  # the OpenGL context of the video renderer and the viewer
 
 # Where the robot model and configurations live, so the binary finds them from any directory.
 set(LIPWALK_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
@@ -58,7 +59,8 @@ lipwalk_stage(ik DEPS lipwalk_robot lipwalk_qp)
 lipwalk_stage(config DEPS lipwalk_common yaml-cpp)
 lipwalk_stage(control DEPS lipwalk_lip lipwalk_adaptation lipwalk_ik lipwalk_trajectory lipwalk_config)
 lipwalk_stage(sim DEPS lipwalk_control lipwalk_robot lipwalk_config)
-lipwalk_stage(app DEPS lipwalk_sim CLI11::CLI11)
+lipwalk_stage(render DEPS lipwalk_sim glfw)
+lipwalk_stage(app DEPS lipwalk_sim lipwalk_render CLI11::CLI11)
 
 add_library(lipwalk_core INTERFACE)
 target_link_libraries(lipwalk_core INTERFACE lipwalk_app)

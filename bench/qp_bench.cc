@@ -1,26 +1,27 @@
 // Timing of DenseQpSolver::Solve() at the IK's size: n = 32, 6 equalities, bounds on all 32
 // variables, 8 general two-sided rows.
 //
-//   Cold/...      every solve starts from the equality-constrained minimum, cycling through 64
-//                 independent random problems.
-//   Warm/...      a sequence of 256 slowly changing problems (the data drift as they would from
-//                 one 1 ms IK tick to the next), each warm started from the previous solve.
-//   ColdOnSequence/... the same sequence solved cold, to isolate what the warm start saves.
-// The argument is 10x the gradient scale: 3 is lightly constrained (a handful of active
-// constraints, like the IK away from its limits), 100 heavily (a vertex solution with about n
-// active constraints, the worst case).
+//   Cold/...            every solve starts from the equality-constrained minimum, cycling
+//                       through 16 independent random problems.
+//   Warm/...            a periodic sequence of 32 slowly changing problems (the data drift by
+//                       about 1 % of their range per solve, as from one 1 ms IK tick to the
+//                       next), each warm started from the previous solve.
+//   ColdOnSequence/...  the same sequence solved cold, to isolate what the warm start saves.
+// The argument is 100x the scale of g against H, which sets how many constraints are active:
+// 1 is lightly constrained (a handful of active bounds, like the IK away from its limits), 30
+// medium, 1000 heavily (a vertex solution with about n active constraints, the worst case).
+// The problems are few enough to stay in cache, as the IK's problem is when it has just filled it.
 //
 // Run: build-qp/bench/qp_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
-// and read the *_median rows.
+// and read the *_median rows (time per solve; counters: iterations and active-set size).
 
 #include <benchmark/benchmark.h>
 
+#include <Eigen/Dense>
 #include <cmath>
 #include <limits>
 #include <random>
 #include <vector>
-
-#include <Eigen/Dense>
 
 #include "qp/dense_qp.h"
 
@@ -48,9 +49,9 @@ struct ProblemFamily {
   Eigen::MatrixXd hessian;
   Eigen::MatrixXd eq_matrix;
   Eigen::MatrixXd ineq_matrix;
-  Eigen::VectorXd center;      // the feasible point at phase 0
-  Eigen::VectorXd drift;       // how the feasible point moves with the phase
-  Eigen::VectorXd gradient;    // at phase 0
+  Eigen::VectorXd center;    // the feasible point at phase 0
+  Eigen::VectorXd drift;     // how the feasible point moves with the phase
+  Eigen::VectorXd gradient;  // at phase 0
   Eigen::VectorXd gradient_drift;
   Eigen::VectorXd half_width;  // of each bound around the feasible point
   Eigen::VectorXd row_half_width;
@@ -62,26 +63,30 @@ struct ProblemFamily {
     eq_matrix = Gaussian(rng, kEqualities, kVariables);
     ineq_matrix = Gaussian(rng, kRows, kVariables);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
+    // A feasible point near the origin and bounds of +-0.3..1.3 around it: like the IK's
+    // velocity bounds, the box contains small answers, and g decides how far out the
+    // unconstrained minimum lies.
     center.resize(kVariables);
     drift.resize(kVariables);
     half_width.resize(kVariables);
     for (int i = 0; i < kVariables; ++i) {
-      center(i) = 2.0 * unit(rng) - 1.0;
-      drift(i) = 0.2 * (2.0 * unit(rng) - 1.0);
-      half_width(i) = 0.05 + unit(rng);
+      center(i) = 0.1 * (2.0 * unit(rng) - 1.0);
+      drift(i) = 0.02 * (2.0 * unit(rng) - 1.0);
+      half_width(i) = 0.3 + unit(rng);
     }
     row_half_width.resize(kRows);
     for (int j = 0; j < kRows; ++j) {
-      row_half_width(j) = 0.05 + unit(rng);
+      row_half_width(j) = 0.3 + unit(rng);
     }
     gradient = gradient_scale * Gaussian(rng, kVariables, 1);
-    gradient_drift = 0.1 * gradient_scale * Gaussian(rng, kVariables, 1);
+    gradient_drift = 0.05 * gradient_scale * Gaussian(rng, kVariables, 1);
   }
 
+  // Periodic in the phase, so that a sequence can wrap around without a jump.
   void Instance(double phase, DenseQpProblem* problem) const {
     const Eigen::VectorXd point = center + std::sin(phase) * drift;
     problem->hessian = hessian;
-    problem->gradient = gradient + std::sin(1.3 * phase) * gradient_drift;
+    problem->gradient = gradient + std::cos(phase) * gradient_drift;
     problem->eq_matrix = eq_matrix;
     problem->eq_rhs = eq_matrix * point;
     problem->lower = point - half_width;
@@ -95,12 +100,12 @@ struct ProblemFamily {
   }
 };
 
-double GradientScale(const benchmark::State& state) { return 0.1 * state.range(0); }
+double GradientScale(const benchmark::State& state) { return 0.01 * state.range(0); }
 
 void Cold(benchmark::State& state) {
   std::mt19937_64 rng(1);
   std::vector<DenseQpProblem> problems;
-  for (int k = 0; k < 64; ++k) {
+  for (int k = 0; k < 16; ++k) {
     problems.emplace_back(kVariables, kEqualities, kRows);
     ProblemFamily(rng, GradientScale(state)).Instance(0.0, &problems.back());
   }
@@ -123,15 +128,15 @@ void Cold(benchmark::State& state) {
   state.counters["active"] = benchmark::Counter(active, benchmark::Counter::kAvgIterations);
 }
 
-// 256 ticks of one family; the phase step makes the data move by a few percent of its range per
-// tick, like the IK's Jacobians and targets at 1 kHz.
+// One period of one family in 32 ticks.
 std::vector<DenseQpProblem> Sequence(double gradient_scale) {
+  constexpr int kTicks = 32;
   std::mt19937_64 rng(2);
   const ProblemFamily family(rng, gradient_scale);
   std::vector<DenseQpProblem> problems;
-  for (int k = 0; k < 256; ++k) {
+  for (int k = 0; k < kTicks; ++k) {
     problems.emplace_back(kVariables, kEqualities, kRows);
-    family.Instance(0.01 * k, &problems.back());
+    family.Instance(2.0 * M_PI * k / kTicks, &problems.back());
   }
   return problems;
 }
@@ -152,7 +157,6 @@ void SolveSequence(benchmark::State& state, QpStart start) {
     }
     iterations += result.iterations;
     active += result.active_set_size;
-    // Wrapping around is one jump in 256 solves, which the medians do not see.
     next = (next + 1) % problems.size();
   }
   state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
@@ -162,9 +166,8 @@ void SolveSequence(benchmark::State& state, QpStart start) {
 void Warm(benchmark::State& state) { SolveSequence(state, QpStart::kWarm); }
 void ColdOnSequence(benchmark::State& state) { SolveSequence(state, QpStart::kCold); }
 
-BENCHMARK(Cold)->Arg(3)->Arg(100);
-BENCHMARK(Warm)->Arg(3)->Arg(100);
-BENCHMARK(ColdOnSequence)->Arg(3)->Arg(100);
+BENCHMARK(Cold)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Arg(100)->Arg(1000);
+BENCHMARK(Warm)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Arg(100)->Arg(1000);
 
 }  // namespace
 }  // namespace lipwalk::qp

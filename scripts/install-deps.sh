@@ -13,6 +13,11 @@ packages=(
   libgtest-dev             # GoogleTest: the test suite
   libbenchmark-dev         # Google Benchmark: timing of the IK tick and the loop
   libalglib-dev            # ALGLIB: independent QP oracle, tests only
+  python3-matplotlib       # `lipwalk report` / `experiment`: the plots (scripts/report.py)
+  python3-numpy            # arrays for the plots of scripts/report.py
+  libglfw3-dev             # GLFW: OpenGL context/window for `lipwalk video` and `lipwalk view`
+  ffmpeg                   # encodes `lipwalk video` frames to MP4, writes viewer screenshots
+  xvfb                     # a virtual X display: video and viewer tests run headless under it
 )
 if [ "${LIPWALK_EXTRA_PACKAGES:-}" != "" ]; then
   # shellcheck disable=SC2206

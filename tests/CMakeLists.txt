@@ -21,8 +21,8 @@ foreach(stage ${test_stages})
       if(stage STREQUAL "qp")
         target_link_libraries(${target} PRIVATE alglib_oracle)
       endif()
-      if(stage STREQUAL "app")
-        # Command-line tests run the real binary.
+      if(stage STREQUAL "app" OR stage STREQUAL "render")
+        # Command-line tests run the real binary (render: `lipwalk video` and `lipwalk view`).
         add_dependencies(${target} lipwalk)
         target_compile_definitions(${target} PRIVATE LIPWALK_BINARY="$<TARGET_FILE:lipwalk>")
       endif()

@@ -3,11 +3,22 @@
 // callback throws lipwalk::InputError for bad input; main() turns it into a message and exit 2.
 
 #include <CLI/CLI.hpp>
+#include <string>
+#include <vector>
 
 namespace lipwalk::app {
 
 void RegisterLipCommands(CLI::App& app);    // `lip`, `template`   (cli_lip.cc)
 void RegisterWalkCommand(CLI::App& app);    // `walk`              (cli_walk.cc)
 void RegisterBenchCommands(CLI::App& app);  // `bench ik|loop`     (cli_bench.cc)
+void RegisterVideoCommand(CLI::App& app);   // `video`             (cli_video.cc)
+void RegisterViewCommand(CLI::App& app);    // `view`              (cli_view.cc)
+void RegisterReportCommand(CLI::App& app);      // `report`            (cli_report.cc)
+void RegisterExperimentCommand(CLI::App& app);  // `experiment`        (cli_experiment.cc)
+
+// Runs `<python> <LIPWALK_DATA_DIR>/scripts/<script> <args...>` (python: $LIPWALK_PYTHON, else
+// /usr/bin/python3) and returns its exit code. Throws RunError if the script or the interpreter
+// is missing. Shared by `report` and `experiment` (defined in cli_report.cc).
+int RunDataScript(const std::string& script, const std::vector<std::string>& args);
 
 }  // namespace lipwalk::app

@@ -14,6 +14,10 @@ int main(int argc, char** argv) {
   lipwalk::app::RegisterLipCommands(app);
   lipwalk::app::RegisterWalkCommand(app);
   lipwalk::app::RegisterBenchCommands(app);
+  lipwalk::app::RegisterVideoCommand(app);
+  lipwalk::app::RegisterViewCommand(app);
+  lipwalk::app::RegisterReportCommand(app);
+  lipwalk::app::RegisterExperimentCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {

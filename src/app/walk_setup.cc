@@ -67,6 +67,7 @@ sim::WalkScenario ToScenario(const config::WalkConfig& config) {
   scenario.model_path = config.sim.model;
   scenario.log_rate_hz = config.sim.log_rate_hz;
   scenario.friction = config.sim.friction;
+  scenario.stop_at_end_s = config.sim.stop_at_end_s;
   scenario.command.clear();
   for (const config::CommandSegment& segment : config.command) {
     scenario.command.push_back(

@@ -147,7 +147,8 @@ const Schema<S>& SchemaOf();
 // Where each key of a parsed mapping was, to point later messages (order, invariants) at it.
 using KeyMarks = std::vector<std::pair<std::string, YAML::Mark>>;
 inline bool Contains(const KeyMarks& marks, const std::string& key) {
-  return std::any_of(marks.begin(), marks.end(), [&](const auto& seen) { return seen.first == key; });
+  return std::any_of(marks.begin(), marks.end(),
+                     [&](const auto& seen) { return seen.first == key; });
 }
 inline YAML::Mark MarkOf(const KeyMarks& marks, const std::string& key) {
   for (const auto& [name, mark] : marks) {
@@ -431,7 +432,9 @@ Field<S> Numbers(std::string key, std::array<double, N> S::*member, Range range,
     for (const YAML::Node& item : node) {
       const Where at = where.Index(i, item.Mark());
       values[i] = DecodeNumber(item, at);
-      if (!range.Contains(values[i])) at.Fail(item.Scalar() + " is out of range " + range.ToString());
+      if (!range.Contains(values[i])) {
+        at.Fail(item.Scalar() + " is out of range " + range.ToString());
+      }
       ++i;
     }
     out.*member = values;

@@ -1,5 +1,6 @@
 #include "config/walk_config.h"
 
+#include <yaml-cpp/eventhandler.h>
 #include <yaml-cpp/yaml.h>
 
 #include <cerrno>
@@ -46,6 +47,8 @@ const Schema<SimConfig>& SchemaOf() {
       Text("model", &S::model, "scene MJCF path; empty: the shipped models/scene.xml"),
       Number("log_rate_hz", &S::log_rate_hz, Closed(10.0, 1000.0), "rows per second of log.csv"),
       Number("friction", &S::friction, Closed(0.05, 3.0), "floor sliding friction coefficient"),
+      Number("stop_at_end_s", &S::stop_at_end_s, Closed(0.0, 3600.0),
+             "last seconds: clean stop, then stand (0: walk to the end)"),
   }};
   return schema;
 }
@@ -209,20 +212,62 @@ const Schema<WalkConfig>& SchemaOf() {
 
 namespace lipwalk::config {
 
-WalkConfig ParseWalkConfig(const std::string& yaml_text, const std::string& source_name) {
-  const schema::Where where(source_name);
-  std::vector<YAML::Node> documents;
+namespace {
+
+// Records where each document starts, to find a second one.
+class DocumentStarts : public YAML::EventHandler {
+ public:
+  std::vector<YAML::Mark> marks;
+
+  void OnDocumentStart(const YAML::Mark& mark) override { marks.push_back(mark); }
+  void OnDocumentEnd() override {}
+  void OnNull(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnAlias(const YAML::Mark&, YAML::anchor_t) override {}
+  void OnScalar(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                const std::string&) override {}
+  void OnSequenceStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                       YAML::EmitterStyle::value) override {}
+  void OnSequenceEnd() override {}
+  void OnMapStart(const YAML::Mark&, const std::string&, YAML::anchor_t,
+                  YAML::EmitterStyle::value) override {}
+  void OnMapEnd() override {}
+};
+
+// The one document of a configuration (a Null node for an empty text). yaml-cpp 0.7 neither
+// rejects nor consumes a stray ',' at block level: YAML::Load returns an empty document and
+// ignores the rest, and YAML::LoadAll loops forever on it. So documents are counted with a
+// bounded loop first, and a "document" that starts anywhere but at a "---" is that token.
+YAML::Node LoadOneDocument(const std::string& yaml_text, const schema::Where& where) {
+  DocumentStarts starts;
+  YAML::Node document;
   try {
-    documents = YAML::LoadAll(yaml_text);
+    std::istringstream input(yaml_text);
+    YAML::Parser parser(input);
+    while (starts.marks.size() < 2 && parser.HandleNextDocument(starts)) {
+    }
+    if (starts.marks.size() < 2) document = YAML::Load(yaml_text);
   } catch (const YAML::ParserException& error) {
     where.At(error.mark).Fail("malformed YAML: " + error.msg);
   }
-  WalkConfig config;
-  if (documents.size() > 1) {
-    where.At(documents[1].Mark())
-        .Fail("a configuration is one YAML document; this is the start of a second one");
+  if (starts.marks.size() >= 2) {
+    const YAML::Mark second = starts.marks[1];
+    const std::size_t pos = static_cast<std::size_t>(second.pos);
+    if (yaml_text.compare(pos, 3, "---") == 0) {
+      where.At(second).Fail("a configuration is one YAML document; a second one starts here");
+    }
+    where.At(second).Fail("malformed YAML: unexpected " +
+                          schema::QuoteYaml(yaml_text.substr(pos, 1)));
   }
-  if (!documents.empty()) schema::ParseStruct(documents[0], where.At(documents[0].Mark()), config);
+  return document;
+}
+
+}  // namespace
+
+WalkConfig ParseWalkConfig(const std::string& yaml_text, const std::string& source_name) {
+  const schema::Where where(source_name);
+  const YAML::Node document = LoadOneDocument(yaml_text, where);
+  WalkConfig config;
+  schema::ParseStruct(document, where.At(document.Mark()), config);
   return config;
 }
 
@@ -256,6 +301,7 @@ WalkConfig DemoConfig() {
   config.sim.duration_s = 30.0;
   // Stand and step in place (gait.stand_s + gait.step_in_place_s = 3 s), then walk.
   config.command = {{0.0, 0.0, 0.0, 0.0}, {3.0, 0.1, 0.0, 0.0}, {15.0, 0.2, 0.0, 0.0}};
+  config.sim.stop_at_end_s = 4.0;  // and ends with a clean stop, standing
   return config;
 }
 

@@ -101,13 +101,16 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
     start_time_s_ = measurement.time_s;
     // Standing: hold the CoM where it starts (aiming at the feet's midpoint rolls the feet).
     stand_com_W_ = kinematics_.com_position_W();
+    stand_com_offset_W_ = stand_com_W_ - FeetMidpoint();
     qpos_reference_ = qpos_;
     joint_reference_ = measured_q_;
   }
   time_s_ = measurement.time_s - start_time_s_;
   UpdateCommand(command);
 
-  if (telemetry_.mode == GaitMode::kStanding && time_s_ >= settings_.stand_s) StartStepping();
+  if (telemetry_.mode == GaitMode::kStanding && !stopped_ && time_s_ >= settings_.stand_s) {
+    StartStepping();
+  }
   if (telemetry_.mode == GaitMode::kStepping) {
     telemetry_.time_in_step_s += settings_.control_dt_s;
     time_since_touchdown_s_ += settings_.control_dt_s;
@@ -118,8 +121,20 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
         phase >= settings_.late_touchdown_phase) {
       if (!contact) ++telemetry_.late_touchdowns;
       SwitchStance();
+      if (stop_requested_) ++steps_since_stop_;
     }
-    PlanStep();
+    // A clean stop: once the command has ramped to zero and two steps have taken out the
+    // remaining motion, land in double support and stand, the CoM over the feet as at start.
+    const WalkCommand& applied = telemetry_.command_applied;
+    if (stop_requested_ && steps_since_stop_ >= 3 && telemetry_.time_in_step_s == 0.0 &&
+        std::abs(applied.vx_mps) < 1e-9 && std::abs(applied.vy_mps) < 1e-9) {
+      telemetry_.mode = GaitMode::kStanding;
+      stopped_ = true;
+      stand_com_W_ = FeetMidpoint() + stand_com_offset_W_;
+      time_since_touchdown_s_ = 0.0;
+    } else {
+      PlanStep();
+    }
   }
 
   ik::IkTargets targets;
@@ -142,11 +157,16 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
 
 void WalkingController::UpdateCommand(const WalkCommand& command) {
   const double walk_start_s = settings_.stand_s + settings_.step_in_place_s;
-  WalkCommand wanted = time_s_ >= walk_start_s ? command : WalkCommand{};
+  WalkCommand wanted = time_s_ >= walk_start_s && !stop_requested_ ? command : WalkCommand{};
   const double max_change = settings_.command_acceleration_limit_mps2 * settings_.control_dt_s;
   WalkCommand& applied = telemetry_.command_applied;
   applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);
   applied.vy_mps += std::clamp(wanted.vy_mps - applied.vy_mps, -max_change, max_change);
+}
+
+Eigen::Vector3d WalkingController::FeetMidpoint() const {
+  return 0.5 * (kinematics_.site_pose(model_->sole_site(Side::kLeft)).position_W +
+                kinematics_.site_pose(model_->sole_site(Side::kRight)).position_W);
 }
 
 void WalkingController::StartStepping() {

@@ -163,6 +163,10 @@ class WalkingController {
 
   // Fail safe: from now on only joint damping (no position control), for a fall or a fault.
   void EnterDampingMode() { telemetry_.mode = GaitMode::kDamping; }
+  // A clean stop: the command ramps to zero, the robot steps in place, then stands in double
+  // support (mode kStanding) for good.
+  void RequestStop() { stop_requested_ = true; }
+  bool stopped() const { return stopped_; }
 
   const ControllerTelemetry& telemetry() const { return telemetry_; }
   const ik::IkResult& last_ik() const { return *last_ik_; }
@@ -180,6 +184,7 @@ class WalkingController {
 
   bool LoadMeasurement(const Measurement& measurement);
   void StartStepping();
+  Eigen::Vector3d FeetMidpoint() const;
   void SwitchStance();
   void UpdateCommand(const WalkCommand& command);
   void PlanStep();
@@ -222,6 +227,10 @@ class WalkingController {
   double start_time_s_ = 0.0;
   double time_s_ = 0.0;
   Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d stand_com_offset_W_ = Eigen::Vector3d::Zero();  // CoM - feet midpoint at start
+  bool stop_requested_ = false;
+  bool stopped_ = false;
+  int steps_since_stop_ = 0;
   double step_start_offset_s_ = 0.0;  // the first step starts half-way (see StartStepping)
   double time_since_touchdown_s_ = 0.0;
   bool swing_target_frozen_ = false;

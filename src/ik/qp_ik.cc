@@ -45,7 +45,8 @@ QpInverseKinematics::QpInverseKinematics(const robot::RobotModel& model,
   }
 }
 
-void QpInverseKinematics::AddWeightedRows(const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
+void QpInverseKinematics::AddWeightedRows(
+    const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>& jacobian,
                                           const Eigen::Vector3d& target, double weight) {
   if (!(weight > 0.0)) return;
   const double scale = std::sqrt(weight);
@@ -138,7 +139,10 @@ const IkResult& QpInverseKinematics::Solve(robot::Kinematics& kinematics,
   }
   const auto rows = task_rows_.topRows(task_row_count_);
   problem.hessian.noalias() = rows.transpose() * rows;
-  problem.gradient.noalias() = -(rows.transpose() * task_targets_.head(task_row_count_));
+  // Product first, sign after: negating the product expression would evaluate it into a heap
+  // temporary.
+  problem.gradient.noalias() = rows.transpose() * task_targets_.head(task_row_count_);
+  problem.gradient *= -1.0;
 
   // Posture and damping act on single coordinates: add them on the diagonal.
   problem.hessian.diagonal().array() += settings_.damping;

@@ -85,7 +85,9 @@ class QpInverseKinematics {
     qp::DenseQpProblem problem;
     qp::DenseQpSolver solver;
   };
-  void AddWeightedRows(const Eigen::Ref<const Eigen::MatrixXd>& jacobian,
+  // Row-major like MuJoCo's Jacobians: a column-major Ref would copy them into a temporary.
+  void AddWeightedRows(
+      const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>& jacobian,
                        const Eigen::Vector3d& target, double weight);
   void FillBounds(qp::DenseQpProblem& problem, const robot::Kinematics& kinematics,
                   const Eigen::Ref<const Eigen::VectorXd>& qpos_reference, int passive_a,

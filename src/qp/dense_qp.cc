@@ -11,11 +11,12 @@ namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
 void ValidateOptions(const QpOptions& options) {
-  const bool valid = options.max_iterations >= 0 && options.feasibility_tolerance >= 0.0 &&
-                     options.dependence_tolerance >= 0.0 && options.min_pivot_ratio >= 0.0 &&
-                     options.regularization >= 0.0 && std::isfinite(options.feasibility_tolerance) &&
-                     std::isfinite(options.dependence_tolerance) &&
-                     std::isfinite(options.min_pivot_ratio) && std::isfinite(options.regularization);
+  const bool valid =
+      options.max_iterations >= 0 && options.feasibility_tolerance >= 0.0 &&
+      options.dependence_tolerance >= 0.0 && options.min_pivot_ratio >= 0.0 &&
+      options.regularization >= 0.0 && std::isfinite(options.feasibility_tolerance) &&
+      std::isfinite(options.dependence_tolerance) && std::isfinite(options.min_pivot_ratio) &&
+      std::isfinite(options.regularization);
   if (!valid) {
     throw std::invalid_argument(
         "QpOptions: max_iterations must be >= 0 and every tolerance finite and >= 0");
@@ -83,8 +84,15 @@ DenseQpSolver::DenseQpSolver(int num_variables, int num_equalities, int num_ineq
   projection_.setZero(n);
   primal_direction_.setZero(n);
   dual_direction_.setZero(n);
-  scratch_n_.setZero(n);
-  scratch_n2_.setZero(n);
+  permuted_normal_.setZero(n);
+  j_gradient_.setZero(n);
+  w1_.setZero(n);
+  variable_at_.assign(n, 0);
+  position_of_.assign(n, 0);
+  variable_is_adopted_.assign(n, 0);
+  adopted_codes_.assign(n, 0);
+  adopted_is_equality_.assign(n, 0);
+  adopted_signs_.setZero(n);
   eq_multipliers_.setZero(num_equalities);
   bound_multipliers_.setZero(n);
   ineq_multipliers_.setZero(num_inequalities);
@@ -167,31 +175,28 @@ double DenseQpSolver::Tolerance(const DenseQpProblem& problem, int code) const {
 void DenseQpSolver::ProjectNormal(const DenseQpProblem& problem, int code,
                                   Eigen::VectorXd* projection) {
   const Constraint constraint = Decode(code);
-  switch (constraint.kind) {
-    case Kind::kEquality:
-      scratch_n_ = problem.eq_matrix.row(constraint.index).transpose();
-      factorization_.Project(scratch_n_, projection);
-      return;
-    case Kind::kBound:
-      factorization_.ProjectUnit(constraint.index, constraint.sign, projection);
-      return;
-    case Kind::kRow:
-      scratch_n_ = constraint.sign * problem.ineq_matrix.row(constraint.index).transpose();
-      factorization_.Project(scratch_n_, projection);
-      return;
+  if (constraint.kind == Kind::kBound) {
+    factorization_.ProjectUnit(position_of_[constraint.index], constraint.sign, projection);
+    return;
   }
+  const Eigen::MatrixXd& matrix =
+      constraint.kind == Kind::kEquality ? problem.eq_matrix : problem.ineq_matrix;
+  for (int p = 0; p < num_variables_; ++p) {
+    permuted_normal_(p) = constraint.sign * matrix(constraint.index, variable_at_[p]);
+  }
+  factorization_.Project(permuted_normal_, projection);
 }
 
 bool DenseQpSolver::ValidInput(const DenseQpProblem& problem) const {
   const int n = num_variables_;
   const int m_eq = num_equalities_;
   const int m = num_inequalities_;
-  const bool sizes_match =
-      problem.hessian.rows() == n && problem.hessian.cols() == n && problem.gradient.size() == n &&
-      problem.eq_matrix.rows() == m_eq && problem.eq_matrix.cols() == n &&
-      problem.eq_rhs.size() == m_eq && problem.lower.size() == n && problem.upper.size() == n &&
-      problem.ineq_matrix.rows() == m && problem.ineq_matrix.cols() == n &&
-      problem.ineq_lower.size() == m && problem.ineq_upper.size() == m;
+  const bool sizes_match = problem.hessian.rows() == n && problem.hessian.cols() == n &&
+                           problem.gradient.size() == n && problem.eq_matrix.rows() == m_eq &&
+                           problem.eq_matrix.cols() == n && problem.eq_rhs.size() == m_eq &&
+                           problem.lower.size() == n && problem.upper.size() == n &&
+                           problem.ineq_matrix.rows() == m && problem.ineq_matrix.cols() == n &&
+                           problem.ineq_lower.size() == m && problem.ineq_upper.size() == m;
   if (!sizes_match) {
     return false;
   }
@@ -213,21 +218,43 @@ bool DenseQpSolver::ValidInput(const DenseQpProblem& problem) const {
   return true;
 }
 
-bool DenseQpSolver::FactorHessian(const DenseQpProblem& problem) {
-  cholesky_ = problem.hessian;
-  cholesky_.diagonal().array() += options_.regularization;
-  const Eigen::LLT<Eigen::Ref<Eigen::MatrixXd>> llt(cholesky_);
-  if (llt.info() != Eigen::Success) {
-    return false;
+bool DenseQpSolver::FactorHessian(const DenseQpProblem& problem, bool permuted) {
+  const int n = num_variables_;
+  if (permuted) {
+    // The lower triangle of P H P', read from the lower triangle of H.
+    for (int c = 0; c < n; ++c) {
+      const int variable_c = variable_at_[c];
+      for (int r = c; r < n; ++r) {
+        const int variable_r = variable_at_[r];
+        cholesky_(r, c) =
+            problem.hessian(std::max(variable_r, variable_c), std::min(variable_r, variable_c));
+      }
+    }
+  } else {
+    cholesky_.triangularView<Eigen::Lower>() = problem.hessian;
   }
-  // A PSD-singular H often factors with a pivot at rounding level instead of failing: the pivot
-  // test below is what tells it from a positive definite one.
-  for (int i = 0; i < num_variables_; ++i) {
-    const double pivot_squared = cholesky_(i, i) * cholesky_(i, i);
-    const double diagonal = problem.hessian(i, i) + options_.regularization;
-    if (!(pivot_squared >= options_.min_pivot_ratio * diagonal) || !(pivot_squared > 0.0)) {
+  cholesky_.diagonal().array() += options_.regularization;
+  // Left-looking Cholesky: column j of L is (A(j:n, j) - L(j:n, 0:j) L(j, 0:j)') / L(j, j), one
+  // matrix-vector product per column (faster at these sizes than Eigen's blocked LLT). A pivot
+  // L(j, j)^2 is the Schur complement of the leading block in A(j, j); H is rejected when it is
+  // below min_pivot_ratio A(j, j): a PSD-but-singular H often factors with a pivot at rounding
+  // level instead of a negative one, and this is what tells it from a positive definite one.
+  for (int j = 0; j < n; ++j) {
+    const int below = n - j;
+    if (j > 0) {
+      permuted_normal_.head(j) = cholesky_.row(j).head(j).transpose();
+      cholesky_.col(j).tail(below).noalias() -=
+          cholesky_.bottomLeftCorner(below, j) * permuted_normal_.head(j);
+    }
+    const double pivot = cholesky_(j, j);
+    const int variable = variable_at_[j];
+    const double diagonal = problem.hessian(variable, variable) + options_.regularization;
+    if (!(pivot > 0.0) || !(pivot >= options_.min_pivot_ratio * diagonal)) {
       return false;
     }
+    const double root = std::sqrt(pivot);
+    cholesky_(j, j) = root;
+    cholesky_.col(j).tail(below - 1) /= root;
   }
   return true;
 }
@@ -263,21 +290,28 @@ void DenseQpSolver::RemoveFromWorkingSet(int position) {
 
 void DenseQpSolver::SolveWorkingSubproblem(const DenseQpProblem& problem) {
   // With J' N = [R; 0]: x = J1 R^{-T} b - J2 J2' g and u = R^{-1} (R^{-T} b + J1' g) solve
-  // H x + g = N u, N' x = b (substitute x = J w: w1 = R^{-T} b, w2 = -J2' g).
+  // H x + g = N u, N' x = b (substitute x = J w: w1 = R^{-T} b, w2 = -J2' g). In the solver's
+  // variable order, then scattered back to x_.
   const int n = num_variables_;
   const int q = factorization_.size();
   const Eigen::MatrixXd& j = factorization_.j();
-  scratch_n_.noalias() = j.transpose() * problem.gradient;
-  scratch_n2_.head(q) = working_rhs_.head(q);
-  factorization_.SolveRTransposedInPlace(&scratch_n2_);
-  x_.setZero();
+  for (int p = 0; p < n; ++p) {
+    permuted_normal_(p) = problem.gradient(variable_at_[p]);
+  }
+  j_gradient_.noalias() = j.transpose() * permuted_normal_;
+  w1_.head(q) = working_rhs_.head(q);
+  factorization_.SolveRTransposedInPlace(&w1_);
+  permuted_normal_.setZero();
   if (q > 0) {
-    x_.noalias() += j.leftCols(q) * scratch_n2_.head(q);
+    permuted_normal_.noalias() += j.leftCols(q) * w1_.head(q);
   }
   if (q < n) {
-    x_.noalias() -= j.rightCols(n - q) * scratch_n_.tail(n - q);
+    permuted_normal_.noalias() -= j.rightCols(n - q) * j_gradient_.tail(n - q);
   }
-  working_multipliers_.head(q) = scratch_n2_.head(q) + scratch_n_.head(q);
+  for (int p = 0; p < n; ++p) {
+    x_(variable_at_[p]) = permuted_normal_(p);
+  }
+  working_multipliers_.head(q) = w1_.head(q) + j_gradient_.head(q);
   factorization_.SolveRInPlace(&working_multipliers_);
 }
 
@@ -293,8 +327,13 @@ int DenseQpSolver::MostViolated(const DenseQpProblem& problem) const {
   const double tolerance = options_.feasibility_tolerance;
   int most_violated = -1;
   double worst_score = 0.0;
+  // A side whose opposite side is in the working set holds in exact arithmetic (lower < upper),
+  // and its residual is then only the rounding of x: skipping it spares the dual method a
+  // contradiction that is not there when x is large against the constraint's scale.
   const auto consider = [&](int code, double residual, double norm, double rhs) {
-    if (in_working_set_[code] || !(-residual > tolerance * (norm + std::abs(rhs)))) {
+    const int opposite = code % 2 == num_equalities_ % 2 ? code + 1 : code - 1;
+    if (in_working_set_[code] || in_working_set_[opposite] ||
+        !(-residual > tolerance * (norm + std::abs(rhs)))) {
       return;
     }
     const double score = -residual / norm;
@@ -376,8 +415,78 @@ void DenseQpSolver::ExportMultipliers() {
 }
 
 double DenseQpSolver::Objective(const DenseQpProblem& problem) {
-  scratch_n_.noalias() = problem.hessian.selfadjointView<Eigen::Lower>() * x_;
-  return 0.5 * x_.dot(scratch_n_) + problem.gradient.dot(x_);
+  permuted_normal_.noalias() = problem.hessian.selfadjointView<Eigen::Lower>() * x_;
+  return 0.5 * x_.dot(permuted_normal_) + problem.gradient.dot(x_);
+}
+
+int DenseQpSolver::OrderVariables(const DenseQpProblem& problem, QpStart start) {
+  // Bounds known to be in the working set from the start (equal sides, and the warm set's
+  // bounds) get their variables last, in reverse order of adoption, so that the factorization
+  // adopts them for free (WorkingSetFactorization::AdoptTrailingUnitNormals).
+  const int n = num_variables_;
+  std::fill(variable_is_adopted_.begin(), variable_is_adopted_.end(), 0);
+  int count = 0;
+  const auto adopt = [&](int code, bool equality) {
+    const Constraint constraint = Decode(code);
+    variable_is_adopted_[constraint.index] = 1;
+    adopted_codes_[count] = code;
+    adopted_is_equality_[count] = equality ? 1 : 0;
+    adopted_signs_(count) = constraint.sign;
+    variable_at_[n - 1 - count] = constraint.index;
+    ++count;
+  };
+  for (int i = 0; i < n; ++i) {
+    if (problem.lower(i) == problem.upper(i)) {
+      adopt(BoundCode(i, false), true);
+    }
+  }
+  if (start == QpStart::kWarm) {
+    for (int k = 0; k < warm_size_; ++k) {
+      const int code = warm_codes_[k];
+      if (Decode(code).kind == Kind::kBound && !variable_is_adopted_[Decode(code).index] &&
+          UsableForWarmStart(problem, code)) {
+        adopt(code, false);
+      }
+    }
+  }
+  int next = 0;
+  for (int i = 0; i < n; ++i) {
+    if (!variable_is_adopted_[i]) {
+      variable_at_[next++] = i;
+    }
+  }
+  for (int p = 0; p < n; ++p) {
+    position_of_[variable_at_[p]] = p;
+  }
+  return count;
+}
+
+void DenseQpSolver::AppendEquality(const DenseQpProblem& problem, int code) {
+  if (AppendIfIndependent(problem, code, true)) {
+    return;
+  }
+  // The normal is a combination N c of the working normals, with c = R^{-1} d1 for its
+  // projection d. If an inequality has a non-zero share, the equality cannot be dropped in its
+  // favour: remove that inequality instead (the largest share, for the best conditioned
+  // result), which makes the normal independent, and append it.
+  factorization_.DualDirection(projection_, &dual_direction_);
+  const int size = factorization_.size();
+  const double largest = dual_direction_.head(size).lpNorm<Eigen::Infinity>();
+  int leaving = -1;
+  double largest_inequality = options_.dependence_tolerance * largest;
+  for (int k = 0; k < size; ++k) {
+    if (!working_is_equality_[k] && std::abs(dual_direction_(k)) > largest_inequality) {
+      largest_inequality = std::abs(dual_direction_(k));
+      leaving = k;
+    }
+  }
+  if (leaving >= 0) {
+    RemoveFromWorkingSet(leaving);
+    if (AppendIfIndependent(problem, code, true)) {
+      return;
+    }
+  }
+  dependent_codes_[num_dependent_++] = code;
 }
 
 QpResult DenseQpSolver::Finish(const DenseQpProblem& problem, QpStatus status, int iterations) {
@@ -411,47 +520,13 @@ QpResult DenseQpSolver::Solve(const DenseQpProblem& problem, QpStart start) {
     early.status = QpStatus::kInvalidInput;
     return early;
   }
-  if (!FactorHessian(problem)) {
+  std::fill(in_working_set_.begin(), in_working_set_.end(), 0);
+  const int num_adopted = OrderVariables(problem, start);
+  if (!FactorHessian(problem, num_adopted > 0)) {
     early.status = QpStatus::kNonConvex;
     return early;
   }
-  factorization_.Reset(cholesky_);
-  std::fill(in_working_set_.begin(), in_working_set_.end(), 0);
-  num_dependent_ = 0;
-  for (int e = 0; e < num_equalities_; ++e) {
-    eq_norms_(e) = problem.eq_matrix.row(e).norm();
-  }
-  for (int j = 0; j < num_inequalities_; ++j) {
-    row_norms_(j) = problem.ineq_matrix.row(j).norm();
-  }
-
-  // Equalities first: they stay in the working set for the whole solve. A dependent one is
-  // redundant if it holds at x (checked below), contradictory if not.
-  const auto append_equality = [&](int code) {
-    if (!AppendIfIndependent(problem, code, true)) {
-      dependent_codes_[num_dependent_++] = code;
-    }
-  };
-  for (int e = 0; e < num_equalities_; ++e) {
-    append_equality(e);
-  }
-  for (int j = 0; j < num_inequalities_; ++j) {
-    if (problem.ineq_lower(j) == problem.ineq_upper(j)) {
-      append_equality(RowCode(j, false));
-    }
-  }
-  for (int i = 0; i < num_variables_; ++i) {
-    if (problem.lower(i) == problem.upper(i)) {
-      append_equality(BoundCode(i, false));
-    }
-  }
-  if (start == QpStart::kWarm) {
-    for (int k = 0; k < warm_size_; ++k) {
-      if (UsableForWarmStart(problem, warm_codes_[k])) {
-        AppendIfIndependent(problem, warm_codes_[k], false);
-      }
-    }
-  }
+  BuildInitialWorkingSet(problem, start, num_adopted);
   SolveWorkingSubproblem(problem);
 
   int iterations = 0;
@@ -487,8 +562,8 @@ QpResult DenseQpSolver::Solve(const DenseQpProblem& problem, QpStart start) {
 
   for (;;) {
     UpdateRowValues(problem);
-    const int added = MostViolated(problem);
-    if (added < 0) {
+    const int violated = MostViolated(problem);
+    if (violated < 0) {
       // Recompute x and the multipliers from the final factorization rather than keep the
       // accumulated steps: the working constraints then hold to rounding.
       SolveWorkingSubproblem(problem);
@@ -499,67 +574,118 @@ QpResult DenseQpSolver::Solve(const DenseQpProblem& problem, QpStart start) {
       }
       return Finish(problem, QpStatus::kSolved, iterations);
     }
-    // Move along the primal direction z (which keeps the working constraints) and the dual
-    // direction (-r, 1) until the added constraint holds (a full step: it joins the working set)
-    // or a working multiplier reaches zero first (a partial step: that constraint leaves, and the
-    // same constraint is tried again on the smaller working set).
-    double added_multiplier = 0.0;
-    for (;;) {
-      if (iterations >= options_.max_iterations) {
-        return Finish(problem, QpStatus::kIterationLimit, iterations);
-      }
-      const int size = factorization_.size();
-      ProjectNormal(problem, added, &projection_);
-      const double outside = factorization_.NullSpaceNorm(projection_);
-      const bool dependent = !(outside > options_.dependence_tolerance * projection_.norm());
-      factorization_.DualDirection(projection_, &dual_direction_);
-
-      double dual_step = kInfinity;
-      int blocking = -1;
-      for (int k = 0; k < size; ++k) {
-        if (!working_is_equality_[k] && dual_direction_(k) > 0.0) {
-          const double ratio = working_multipliers_(k) / dual_direction_(k);
-          if (ratio < dual_step) {
-            dual_step = ratio;
-            blocking = k;
-          }
-        }
-      }
-      if (dependent && blocking < 0) {
-        // No change of the dual variables can make room for this constraint: the working set
-        // and the constraint have no common point.
-        return Finish(problem, QpStatus::kInfeasible, iterations);
-      }
-      const double slack = Residual(problem, added);
-      const double primal_step =
-          dependent ? kInfinity : std::max(0.0, -slack / (outside * outside));
-      const double step = std::min(dual_step, primal_step);
-
-      if (!dependent) {
-        factorization_.PrimalDirection(projection_, &primal_direction_);
-        x_ += step * primal_direction_;
-      }
-      for (int k = 0; k < size; ++k) {
-        working_multipliers_(k) -= step * dual_direction_(k);
-        if (!working_is_equality_[k]) {
-          working_multipliers_(k) = std::max(working_multipliers_(k), 0.0);
-        }
-      }
-      added_multiplier += step;
-      ++iterations;
-
-      if (primal_step <= dual_step) {
-        factorization_.Append(projection_, primal_direction_);
-        working_codes_[size] = added;
-        working_is_equality_[size] = 0;
-        working_multipliers_(size) = added_multiplier;
-        working_rhs_(size) = Rhs(problem, added);
-        in_working_set_[added] = 1;
-        break;
-      }
-      working_multipliers_(blocking) = 0.0;
-      RemoveFromWorkingSet(blocking);
+    const QpStatus status = AddViolated(problem, violated, &iterations);
+    if (status != QpStatus::kSolved) {
+      return Finish(problem, status, iterations);
     }
+  }
+}
+
+void DenseQpSolver::BuildInitialWorkingSet(const DenseQpProblem& problem, QpStart start,
+                                           int num_adopted) {
+  factorization_.Reset(cholesky_);
+  factorization_.AdoptTrailingUnitNormals(adopted_signs_, num_adopted);
+  for (int t = 0; t < num_adopted; ++t) {
+    working_codes_[t] = adopted_codes_[t];
+    working_is_equality_[t] = adopted_is_equality_[t];
+    working_multipliers_(t) = 0.0;
+    working_rhs_(t) = Rhs(problem, adopted_codes_[t]);
+    in_working_set_[adopted_codes_[t]] = 1;
+  }
+  num_dependent_ = 0;
+  for (int e = 0; e < num_equalities_; ++e) {
+    eq_norms_(e) = problem.eq_matrix.row(e).norm();
+  }
+  for (int j = 0; j < num_inequalities_; ++j) {
+    row_norms_(j) = problem.ineq_matrix.row(j).norm();
+  }
+  // The equalities stay in the working set for the whole solve (bounds with equal sides were
+  // adopted above).
+  for (int e = 0; e < num_equalities_; ++e) {
+    AppendEquality(problem, e);
+  }
+  for (int j = 0; j < num_inequalities_; ++j) {
+    if (problem.ineq_lower(j) == problem.ineq_upper(j)) {
+      AppendEquality(problem, RowCode(j, false));
+    }
+  }
+  // The warm set's general rows (its bounds were adopted).
+  if (start == QpStart::kWarm) {
+    for (int k = 0; k < warm_size_; ++k) {
+      if (UsableForWarmStart(problem, warm_codes_[k])) {
+        AppendIfIndependent(problem, warm_codes_[k], false);
+      }
+    }
+  }
+}
+
+QpStatus DenseQpSolver::AddViolated(const DenseQpProblem& problem, int violated, int* iterations) {
+  // Move along the primal direction z (which keeps the working constraints) and the dual
+  // direction (-r, 1) until the violated constraint holds (a full step: it joins the working
+  // set) or a working multiplier reaches zero first (a partial step: that constraint leaves, and
+  // the same constraint is tried again on the smaller working set). Each step counts as one
+  // iteration; kSolved here means that the constraint joined the working set.
+  double added_multiplier = 0.0;
+  for (;;) {
+    if (*iterations >= options_.max_iterations) {
+      return QpStatus::kIterationLimit;
+    }
+    const int size = factorization_.size();
+    ProjectNormal(problem, violated, &projection_);
+    const double outside = factorization_.NullSpaceNorm(projection_);
+    const double slack = Residual(problem, violated);
+    double primal_step = std::max(0.0, -slack / (outside * outside));
+    // A normal in the span of the working set (or so nearly that the full step overflows):
+    // only the dual variables can move.
+    const bool dependent = !(outside > options_.dependence_tolerance * projection_.norm()) ||
+                           !std::isfinite(primal_step);
+    if (dependent) {
+      primal_step = kInfinity;
+    }
+    factorization_.DualDirection(projection_, &dual_direction_);
+    double dual_step = kInfinity;
+    int blocking = -1;
+    for (int k = 0; k < size; ++k) {
+      if (!working_is_equality_[k] && dual_direction_(k) > 0.0) {
+        const double ratio = working_multipliers_(k) / dual_direction_(k);
+        if (ratio < dual_step) {
+          dual_step = ratio;
+          blocking = k;
+        }
+      }
+    }
+    if (dependent && blocking < 0) {
+      // No change of the dual variables can make room for this constraint: the working set
+      // and the constraint have no common point.
+      return QpStatus::kInfeasible;
+    }
+    const double step = std::min(dual_step, primal_step);
+    if (!dependent) {
+      factorization_.PrimalDirection(projection_, &primal_direction_);
+      for (int p = 0; p < num_variables_; ++p) {
+        x_(variable_at_[p]) += step * primal_direction_(p);
+      }
+    }
+    for (int k = 0; k < size; ++k) {
+      working_multipliers_(k) -= step * dual_direction_(k);
+      if (!working_is_equality_[k]) {
+        working_multipliers_(k) = std::max(working_multipliers_(k), 0.0);
+      }
+    }
+    added_multiplier += step;
+    ++*iterations;
+
+    if (primal_step <= dual_step) {
+      factorization_.Append(projection_, primal_direction_);
+      working_codes_[size] = violated;
+      working_is_equality_[size] = 0;
+      working_multipliers_(size) = added_multiplier;
+      working_rhs_(size) = Rhs(problem, violated);
+      in_working_set_[violated] = 1;
+      return QpStatus::kSolved;
+    }
+    working_multipliers_(blocking) = 0.0;
+    RemoveFromWorkingSet(blocking);
   }
 }
 

@@ -1,38 +1,51 @@
 #pragma once
 // A dense strictly convex QP solver for the IK's problem size (tens of variables, a few to a few
 // tens of constraints, solved every millisecond from a similar previous problem); the problem is
-// described in qp/dense_qp_problem.h.
+// described in qp/dense_qp_problem.h. Written here because Debian 12 packages no C++ QP solver
+// but ALGLIB, whose dense interior-point QP takes about 0.8 ms at this size on this machine,
+// most of the IK's 1 ms tick (the tests use it as the oracle).
 //
 // Algorithm: the Goldfarb-Idnani dual active-set method (Goldfarb & Idnani 1983). Why this one:
 //   - It starts from the unconstrained minimum -H^{-1} g, which is dual feasible, so it needs no
-//     phase-1 search for a feasible point (a primal active-set method does), and each iteration
-//     adds the most violated constraint: the number of iterations is about the number of
-//     constraints active at the solution, and every step is O(n^2) on one factorization.
-//   - H is factored once per solve (Cholesky, n^3 / 3) and the working set is kept as the
-//     orthogonal factorization of qp/working_set_factorization.h, updated by Householder and
-//     Givens transformations: numerically stable, no refactoring.
+//     feasible starting point. A primal active-set method does, and after the data moved the
+//     previous solution is in general no longer feasible, so its warm start needs a phase 1; the
+//     dual method's warm start (below) needs nothing.
+//   - Each iteration adds the most violated constraint: the number of iterations is about the
+//     number of constraints active at the solution, each O(n^2) on one factorization: H is
+//     factored once per solve (Cholesky, n^3 / 3) and the working set is kept as the orthogonal
+//     factorization of qp/working_set_factorization.h, updated by Householder and Givens
+//     transformations (numerically stable, never refactored).
 //   - Bounds are constraints with normal +-e_i: their projections are read off one row of that
 //     factorization in O(n) and their residuals in O(1); they are never formed as dense rows.
 //   - Infeasibility is detected by the method itself (a violated constraint that no change of the
-//     dual variables can satisfy), with no separate test.
-//   - An interior-point or ADMM method would need tens of iterations of an n^3 or n^2 step with
-//     no useful warm start and only approximate answers; the active-set method ends on the exact
+//     dual variables can make room for), with no separate test.
+//   - An interior-point method needs 15 to 50 iterations of an n^3 factorization and warm starts
+//     poorly; ADMM-type methods give approximate answers. The active-set method ends on the exact
 //     working set.
 //
-// Warm start: the dual method's invariant is a working set A whose constraints hold with
-// equality at x = argmin{f : constraints in A hold with equality} and have non-negative
-// multipliers. Any set can be brought to that state: the solver appends the previous solve's
-// final working set after the equalities (skipping normals dependent on those already in it),
-// computes x and the multipliers of that subproblem from the factorization, and removes the
-// most negative multiplier until none is negative; the ordinary iterations then continue from
-// there. When the active set does not change between ticks, the warm solve does no iteration.
+// Warm start: the dual method's invariant is a working set A of linearly independent
+// constraints, x = argmin{f : the constraints of A hold with equality}, and non-negative
+// multipliers for A's inequalities. Any set of constraints can be brought to that state: the
+// solver takes the previous solve's final working set, computes x and the multipliers of its
+// subproblem from the factorization, and removes the most negative multiplier until none is
+// negative; the ordinary iterations then continue from there. When the active set does not
+// change between ticks, a warm solve does no iteration. The bounds of that set (and bounds with
+// equal sides) enter the working set at no cost: their variables are ordered last in the
+// Cholesky factorization, where the factorization's structure already contains them
+// (WorkingSetFactorization::AdoptTrailingUnitNormals). The equalities and general rows are
+// appended one by one.
 //
 // Real time: every buffer is allocated by the constructor; Solve() allocates nothing and stops
 // after QpOptions::max_iterations active-set changes. It never returns NaN.
-
-#include <vector>
+//
+// Limits: the problem must be strictly convex (see QpOptions::regularization otherwise). The
+// iterates of a dual method start at -H^{-1} g, so the solve loses accuracy when that point lies
+// more than about 1e12 times farther out than the size of the feasible region (rounding in the
+// iterates then exceeds the tolerances); it may then end kInfeasible or kIterationLimit, never
+// with a NaN. Tested to 1e10.
 
 #include <Eigen/Dense>
+#include <vector>
 
 #include "qp/dense_qp_problem.h"
 #include "qp/working_set_factorization.h"
@@ -146,10 +159,21 @@ class DenseQpSolver {
   double Tolerance(const DenseQpProblem& problem, int code) const;
   void ProjectNormal(const DenseQpProblem& problem, int code, Eigen::VectorXd* projection);
   bool ValidInput(const DenseQpProblem& problem) const;
-  bool FactorHessian(const DenseQpProblem& problem);
+  // Chooses the variable order (variable_at_, position_of_) and the bounds adopted into the
+  // working set from the start; returns how many.
+  int OrderVariables(const DenseQpProblem& problem, QpStart start);
+  // Cholesky factor of P (H + regularization I) P' in cholesky_; false if not positive definite.
+  bool FactorHessian(const DenseQpProblem& problem, bool permuted);
 
+  // Factors the working set of adopted bounds, equalities and (warm) general rows.
+  void BuildInitialWorkingSet(const DenseQpProblem& problem, QpStart start, int num_adopted);
+  // One addition of the dual method (with the partial steps it needs); see the definition.
+  QpStatus AddViolated(const DenseQpProblem& problem, int violated, int* iterations);
   // Appends the constraint unless its normal depends on the working set; returns whether it did.
   bool AppendIfIndependent(const DenseQpProblem& problem, int code, bool equality);
+  // Appends an equality-type constraint, making room for it if needed (see the definition);
+  // records it as dependent if it depends on other equalities.
+  void AppendEquality(const DenseQpProblem& problem, int code);
   void RemoveFromWorkingSet(int position);
   // x_ and working_multipliers_ of the subproblem with the working set held as equalities.
   void SolveWorkingSubproblem(const DenseQpProblem& problem);
@@ -168,7 +192,19 @@ class DenseQpSolver {
   int num_codes_;
   QpOptions options_;
 
-  Eigen::MatrixXd cholesky_;  // H + regularization I, then L in its lower triangle
+  // The factorization works on the variables in the order variable_at_ (position -> variable;
+  // position_of_ is its inverse): P H P' = L L'. Normals are gathered into that order and
+  // steps scattered back, so that x_, residuals and multipliers stay in the problem's order.
+  std::vector<int> variable_at_;
+  std::vector<int> position_of_;
+  std::vector<char> variable_is_adopted_;
+  // Bounds that enter the working set through AdoptTrailingUnitNormals(), t-th at position
+  // n - 1 - t.
+  std::vector<int> adopted_codes_;
+  std::vector<char> adopted_is_equality_;
+  Eigen::VectorXd adopted_signs_;
+
+  Eigen::MatrixXd cholesky_;  // P (H + regularization I) P', then L in its lower triangle
   internal::WorkingSetFactorization factorization_;
 
   // The working set, in factorization order: code, whether it is an equality (its multiplier is
@@ -187,14 +223,18 @@ class DenseQpSolver {
   int warm_size_ = 0;
 
   Eigen::VectorXd x_;
-  Eigen::VectorXd row_values_;     // C x
-  Eigen::VectorXd row_norms_;      // |row j of C|
-  Eigen::VectorXd eq_norms_;       // |row e of A_eq|
-  Eigen::VectorXd projection_;     // d = J' n
+  Eigen::VectorXd row_values_;  // C x
+  Eigen::VectorXd row_norms_;   // |row j of C|
+  Eigen::VectorXd eq_norms_;    // |row e of A_eq|
+  // In the solver's variable order: a gathered normal (or gradient, or x before scattering),
+  // d = J' n, J' g, z = J2 d2 and R^{-T} b.
+  Eigen::VectorXd permuted_normal_;
+  Eigen::VectorXd projection_;
+  Eigen::VectorXd j_gradient_;
   Eigen::VectorXd primal_direction_;
+  Eigen::VectorXd w1_;
+  // r = R^{-1} d1, by working-set position.
   Eigen::VectorXd dual_direction_;
-  Eigen::VectorXd scratch_n_;
-  Eigen::VectorXd scratch_n2_;
 
   Eigen::VectorXd eq_multipliers_;
   Eigen::VectorXd bound_multipliers_;

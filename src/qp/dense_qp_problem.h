@@ -28,7 +28,8 @@ struct DenseQpProblem {
   int num_equalities() const { return static_cast<int>(eq_rhs.size()); }
   int num_inequalities() const { return static_cast<int>(ineq_lower.size()); }
 
-  // H, n x n, symmetric. Only its lower triangle is read.
+  // H, n x n, symmetric: the solver computes with its lower triangle (every entry must still be
+  // finite).
   Eigen::MatrixXd hessian;
   // g, n.
   Eigen::VectorXd gradient;

@@ -7,6 +7,7 @@ namespace lipwalk::qp::internal {
 WorkingSetFactorization::WorkingSetFactorization(int num_variables)
     : j_(Eigen::MatrixXd::Zero(num_variables, num_variables)),
       r_(Eigen::MatrixXd::Zero(num_variables, num_variables)),
+      adopted_columns_(Eigen::MatrixXd::Zero(num_variables, num_variables)),
       reflector_(Eigen::VectorXd::Zero(num_variables)),
       reflected_(Eigen::VectorXd::Zero(num_variables)) {}
 
@@ -28,6 +29,27 @@ void WorkingSetFactorization::Reset(const Eigen::MatrixXd& cholesky_lower) {
     j_(c, c) = inverse_pivot;
   }
   size_ = 0;
+}
+
+void WorkingSetFactorization::AdoptTrailingUnitNormals(const Eigen::VectorXd& signs, int count) {
+  // With normal t = signs(t) e_{n-1-t} and new column s = signs(s) J0 e_{n-1-s}:
+  // R(s, t) = signs(s) signs(t) J0(n-1-t, n-1-s), zero for s > t (J0 upper triangular), and
+  // R(t, t) = J0(n-1-t, n-1-t) = 1 / L(n-1-t, n-1-t) > 0; the other columns of J0 have zeros in
+  // the rows n-count..n-1, so they are orthogonal to every adopted normal.
+  const int n = num_variables();
+  for (int s = 0; s < count; ++s) {
+    adopted_columns_.col(s) = signs(s) * j_.col(n - 1 - s);
+  }
+  for (int c = n - count - 1; c >= 0; --c) {
+    j_.col(c + count) = j_.col(c);
+  }
+  j_.leftCols(count) = adopted_columns_.leftCols(count);
+  for (int t = 0; t < count; ++t) {
+    for (int s = 0; s <= t; ++s) {
+      r_(s, t) = signs(t) * adopted_columns_(n - 1 - t, s);
+    }
+  }
+  size_ = count;
 }
 
 void WorkingSetFactorization::Project(const Eigen::VectorXd& normal,

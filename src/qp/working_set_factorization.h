@@ -28,6 +28,12 @@ class WorkingSetFactorization {
 
   // Empties the working set: J = L^{-T}, with L in the lower triangle of cholesky_lower.
   void Reset(const Eigen::MatrixXd& cholesky_lower);
+  // Right after Reset(), makes the working set the unit normals signs(t) e_{n-1-t}, t < count,
+  // at no arithmetic cost: since J = L^{-T} is upper triangular, its last `count` columns are
+  // the only ones with non-zero products with those normals, so moving them to the front (in
+  // reverse order, times the signs) gives J' N = [R; 0] with R read off J's trailing block.
+  // This is why the solver orders the variables of bounds it knows to be active last.
+  void AdoptTrailingUnitNormals(const Eigen::VectorXd& signs, int count);
 
   int size() const { return size_; }
   int num_variables() const { return static_cast<int>(j_.rows()); }
@@ -40,8 +46,7 @@ class WorkingSetFactorization {
   // |d2| for d = projection: the part of the normal outside the working set's span.
   double NullSpaceNorm(const Eigen::VectorXd& projection) const;
   // primal_direction = J2 d2 (all n entries).
-  void PrimalDirection(const Eigen::VectorXd& projection,
-                       Eigen::VectorXd* primal_direction) const;
+  void PrimalDirection(const Eigen::VectorXd& projection, Eigen::VectorXd* primal_direction) const;
   // dual_direction.head(q) = R^{-1} d1.
   void DualDirection(const Eigen::VectorXd& projection, Eigen::VectorXd* dual_direction) const;
 
@@ -61,7 +66,8 @@ class WorkingSetFactorization {
  private:
   int size_ = 0;
   Eigen::MatrixXd j_;
-  Eigen::MatrixXd r_;  // R in the top-left size_ x size_ corner; the rest is scratch.
+  Eigen::MatrixXd r_;                // R in the top-left size_ x size_ corner; the rest is scratch.
+  Eigen::MatrixXd adopted_columns_;  // scratch of AdoptTrailingUnitNormals()
   // Householder vector and J2 times it; sized once.
   Eigen::VectorXd reflector_;
   Eigen::VectorXd reflected_;

@@ -49,6 +49,12 @@ struct Sample {
 
 }  // namespace
 
+bool TorsoFallen(const mjData& d) {
+  const Eigen::Quaterniond orientation(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
+  const double tilt_cos = orientation.toRotationMatrix()(2, 2);
+  return d.qpos[2] < kFallTorsoHeight_m || tilt_cos < kFallTiltCos;
+}
+
 WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings& settings,
                     const RunOptions& options) {
   const std::string model_path =
@@ -114,6 +120,9 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     const double t_s = measurement.time_s;
     const CommandSegment& segment = ActiveSegment(scenario.command, t_s);
     const Eigen::Vector3d push = DisturbanceForce(scenario.disturbances, t_s);
+    if (scenario.stop_at_end_s > 0.0 && t_s >= scenario.duration_s - scenario.stop_at_end_s) {
+      controller.RequestStop();
+    }
     robot.SetTorsoForce(push);
 
     const Clock::time_point control_start = Clock::now();
@@ -139,8 +148,7 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
 
     // Fall detection, then the fail-safe: damping only, for a moment, then stop.
     const Eigen::Quaterniond orientation(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
-    const double tilt_cos = orientation.toRotationMatrix()(2, 2);
-    if (!summary.fell && (d.qpos[2] < kFallTorsoHeight_m || tilt_cos < kFallTiltCos)) {
+    if (!summary.fell && TorsoFallen(d)) {
       summary.fell = true;
       summary.fall_time_s = d.time;
       controller.EnterDampingMode();
@@ -181,6 +189,7 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
       }
       log << '\n';
     }
+    if (options.on_tick) options.on_tick(d, telemetry);
     if (options.progress && d.time >= next_progress_s) {
       next_progress_s += 10.0;
       const double wall = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -196,6 +205,7 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
   const mjData& d = robot.data().mj();
   summary.duration_s = d.time;
   summary.steps = controller.telemetry().steps;
+  summary.stopped = controller.stopped();
   summary.counters = controller.telemetry();
   summary.end_xy_m = Eigen::Map<const Eigen::Vector2d>(d.qpos);
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start).count();
@@ -252,6 +262,7 @@ std::string SummaryJson(const WalkSummary& summary) {
   json["fall_time_s"] = summary.fell ? nlohmann::json(summary.fall_time_s) : nlohmann::json();
   json["duration_s"] = summary.duration_s;
   json["steps"] = summary.steps;
+  json["stopped_standing"] = summary.stopped;
   json["max_horizontal_drift_m"] = summary.max_horizontal_drift_m;
   json["mean_lateral_error_after_10s"] = summary.mean_lateral_error;
   json["realtime_factor"] = summary.realtime_factor;

@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include <mujoco/mujoco.h>
+
 #include "control/walking_controller.h"
 
 namespace lipwalk::sim {
@@ -34,6 +36,7 @@ struct WalkScenario {
   std::string model_path;  // empty: the shipped scene
   double log_rate_hz = 100.0;
   double friction = 1.0;
+  double stop_at_end_s = 0.0;  // the last seconds: stop walking and stand (0: walk to the end)
   std::vector<CommandSegment> command{CommandSegment{}};  // sorted by t_s
   std::vector<Disturbance> disturbances;
 };
@@ -55,6 +58,7 @@ struct SegmentResult {
 
 struct WalkSummary {
   bool fell = false;
+  bool stopped = false;  // a requested stop ended in standing
   double fall_time_s = -1.0;  // < 0: no fall
   double duration_s = 0.0;    // simulated time actually run
   int steps = 0;
@@ -72,7 +76,13 @@ struct WalkSummary {
 struct RunOptions {
   std::string out_dir;  // empty: no files (tests)
   bool progress = false;
+  // Called after every control tick (1 kHz) with the simulated state and the controller's
+  // telemetry, e.g. to render a video. Empty: not called (no cost).
+  std::function<void(const mjData&, const control::ControllerTelemetry&)> on_tick;
 };
+
+// The fall criterion of the runner: torso below 0.55 m or tilted more than 50 deg.
+bool TorsoFallen(const mjData& d);
 
 WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings& settings,
                     const RunOptions& options);

@@ -130,8 +130,9 @@ TEST(WalkConfigDefaults, DemoConfigIsTheDefaultsWithTheDemoSchedule) {
   ASSERT_EQ(demo.command.size(), 3u);
   EXPECT_EQ(demo.command[1].vx_mps, 0.1);
   EXPECT_EQ(demo.command[2].vx_mps, 0.2);
-  // Everything but the schedule (its commands and its length) is the default.
+  // Everything but the schedule (its commands, its length, its final stop) is the default.
   demo.sim.duration_s = WalkConfig{}.sim.duration_s;
+  demo.sim.stop_at_end_s = WalkConfig{}.sim.stop_at_end_s;
   demo.command = WalkConfig{}.command;
   EXPECT_EQ(demo, WalkConfig{});
 }
@@ -244,7 +245,7 @@ TEST(WalkConfigKeys, ListsEveryKeyOnceWithItsDefault) {
     ApplyOverride(config, key.path + "=" + key.default_value, "--set");
     EXPECT_EQ(config, WalkConfig{}) << key.path;
   }
-  EXPECT_EQ(keys.size(), 5u + 2u + 10u + 3u + 4u + 17u + 13u);
+  EXPECT_EQ(keys.size(), 6u + 2u + 10u + 3u + 4u + 17u + 13u);
   EXPECT_EQ(paths.count("gait.step_time_s"), 1u);
   EXPECT_EQ(paths.count("pd.hip_roll.kp"), 1u);
   EXPECT_EQ(paths.count("footstep.frontal.adapt"), 1u);
@@ -371,7 +372,11 @@ const BadInput kBadInputs[] = {
     {"KeyNotAName", "? [a, b]\n: 1\n", {"a key must be a plain name, got a list"}},
     {"KeyWithNewline", "\"a\\nb\": 1\n", {"a\\x0ab: unknown key"}},
     {"TwoDocuments", "sim: {seed: 1}\n---\nsim: {seed: 2}\n",
-     {"bad.yaml:3:1: ", "one YAML document"}},
+     {"bad.yaml:2:1: ", "a configuration is one YAML document; a second one starts here"}},
+    // yaml-cpp alone would accept these as an empty document (and YAML::LoadAll never returns).
+    {"StrayComma", ",\nsim: {duration_s: abc}\n",
+     {"bad.yaml:1:1: malformed YAML: unexpected \",\""}},
+    {"IndentedStrayComma", "  ,\n", {"bad.yaml:1:3: malformed YAML: unexpected \",\""}},
     {"DuplicateKey", "sim:\n  seed: 1\n  seed: 2\n",
      {"bad.yaml:3:3: ", "sim.seed: duplicate key (first at line 2)"}},
     {"CommandNotAList", "command: {t_s: 0}\n", {"command: expected a list, got a mapping"}},

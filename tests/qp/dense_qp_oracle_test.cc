@@ -69,8 +69,8 @@ void CheckAgainstOracle(const DenseQpProblem& problem, DenseQpSolver& solver, Qp
   ++statistics->solved;
   statistics->worst_objective = std::max(statistics->worst_objective, objective_error);
   statistics->worst_solution = std::max(statistics->worst_solution, solution_error);
-  statistics->worst_kkt = std::max(
-      {statistics->worst_kkt, kkt.primal, kkt.stationarity, kkt.complementarity});
+  statistics->worst_kkt =
+      std::max({statistics->worst_kkt, kkt.primal, kkt.stationarity, kkt.complementarity});
   statistics->max_iterations = std::max(statistics->max_iterations, result.iterations);
   statistics->max_active = std::max(statistics->max_active, result.active_set_size);
 }

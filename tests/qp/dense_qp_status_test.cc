@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <random>
 
@@ -518,6 +519,64 @@ TEST(DenseQpStatusTest, IterationLimitStopsWithAFiniteIterate) {
   enough.max_iterations = full.iterations;
   DenseQpSolver exact(shape.num_variables, shape.num_equalities, shape.num_inequalities, enough);
   EXPECT_EQ(exact.Solve(problem).status, QpStatus::kSolved);
+}
+
+// The dual method starts at the unconstrained minimum -H^{-1} g; the documented range is up to
+// 1e10 times farther out than the feasible region (the header's note on scaling). Through that
+// range the answer still satisfies the KKT conditions.
+TEST(DenseQpStatusTest, SolvesWhenTheUnconstrainedMinimumIsFarOutside) {
+  std::mt19937_64 rng(73);
+  for (int trial = 0; trial < 60; ++trial) {
+    SCOPED_TRACE(trial);
+    const RandomProblemShape shape = IkShape();
+    DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
+    problem.gradient *= std::pow(10.0, (trial % 6) * 2.0);  // |g| up to 1e11, H ~ 1e-2..1e2
+    DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
+    ASSERT_EQ(solver.Solve(problem).status, QpStatus::kSolved);
+    ExpectKkt(problem, solver);
+  }
+}
+
+// Whatever the data (badly scaled by up to 1e+-100, contradictory, singular, wrong-signed), every
+// status comes with a finite x, objective and multipliers.
+TEST(DenseQpStatusTest, NeverReturnsNaNOnWildlyScaledProblems) {
+  std::mt19937_64 rng(71);
+  int solved = 0;
+  for (int trial = 0; trial < 300; ++trial) {
+    SCOPED_TRACE(trial);
+    const RandomProblemShape shape = IkShape();
+    DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
+    const auto scale = [&] { return std::pow(10.0, testing::Uniform(rng, -100.0, 100.0)); };
+    problem.hessian *= scale();
+    problem.gradient *= scale();
+    const double eq_scale = scale();
+    problem.eq_matrix *= eq_scale;
+    problem.eq_rhs *= eq_scale;
+    for (int j = 0; j < shape.num_inequalities; ++j) {
+      const double row_scale = scale();
+      problem.ineq_matrix.row(j) *= row_scale;
+      problem.ineq_lower(j) *= row_scale;
+      problem.ineq_upper(j) *= row_scale;
+    }
+    if (trial % 4 == 1) {
+      problem.hessian(0, 0) = -problem.hessian(0, 0);
+    } else if (trial % 4 == 2) {
+      problem.ineq_matrix.row(0) = problem.eq_matrix.row(0);
+      problem.ineq_lower(0) = problem.eq_rhs(0) + 1.0 + std::abs(problem.eq_rhs(0));
+      problem.ineq_upper(0) = kInf;
+    }
+    DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
+    for (const QpStart start : {QpStart::kCold, QpStart::kWarm}) {
+      const QpResult result = solver.Solve(problem, start);
+      solved += result.status == QpStatus::kSolved;
+      EXPECT_TRUE(solver.solution().allFinite()) << ToString(result.status);
+      EXPECT_TRUE(std::isfinite(result.objective)) << ToString(result.status);
+      EXPECT_TRUE(solver.eq_multipliers().allFinite());
+      EXPECT_TRUE(solver.bound_multipliers().allFinite());
+      EXPECT_TRUE(solver.ineq_multipliers().allFinite());
+    }
+  }
+  std::printf("wild scaling: %d of 600 solves kSolved\n", solved);
 }
 
 }  // namespace

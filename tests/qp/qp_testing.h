@@ -2,13 +2,13 @@
 // Shared by the QP tests: seeded random problems that are feasible by construction, the ALGLIB
 // oracle, and a direct check of the KKT conditions of a solution.
 
+#include <optimization.h>
+
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
-
-#include <Eigen/Dense>
-#include <optimization.h>
 
 #include "qp/dense_qp.h"
 
@@ -41,8 +41,7 @@ inline Eigen::MatrixXd Gaussian(std::mt19937_64& rng, int rows, int cols) {
 
 // A random symmetric positive definite matrix with eigenvalues log-uniform in
 // [10^min_log10, 10^max_log10] and random eigenvectors.
-inline Eigen::MatrixXd RandomSpd(std::mt19937_64& rng, int n, double min_log10,
-                                 double max_log10) {
+inline Eigen::MatrixXd RandomSpd(std::mt19937_64& rng, int n, double min_log10, double max_log10) {
   const Eigen::HouseholderQR<Eigen::MatrixXd> qr(Gaussian(rng, n, n));
   const Eigen::MatrixXd q = qr.householderQ();
   Eigen::VectorXd eigenvalues(n);
@@ -76,8 +75,7 @@ inline DenseQpProblem RandomFeasibleProblem(std::mt19937_64& rng, const RandomPr
   for (int i = 0; i < n; ++i) {
     x0(i) = Uniform(rng, -1.0, 1.0);
   }
-  problem.hessian =
-      RandomSpd(rng, n, shape.min_eigenvalue_log10, shape.max_eigenvalue_log10);
+  problem.hessian = RandomSpd(rng, n, shape.min_eigenvalue_log10, shape.max_eigenvalue_log10);
   problem.gradient = shape.gradient_scale * Gaussian(rng, n, 1);
   problem.eq_matrix = Gaussian(rng, shape.num_equalities, n);
   problem.eq_rhs = problem.eq_matrix * x0;
@@ -259,9 +257,9 @@ inline KktResiduals CheckKkt(const DenseQpProblem& problem, const Eigen::VectorX
     const double below = std::max(0.0, problem.ineq_lower(j) - row_values(j));
     const double above = std::max(0.0, row_values(j) - problem.ineq_upper(j));
     residuals.primal = std::max(residuals.primal, std::max(below, above) / scale);
-    residuals.complementarity = std::max(
-        residuals.complementarity, SideProduct(ineq_multipliers(j), row_values(j),
-                                               problem.ineq_lower(j), problem.ineq_upper(j)));
+    residuals.complementarity = std::max(residuals.complementarity,
+                                         SideProduct(ineq_multipliers(j), row_values(j),
+                                                     problem.ineq_lower(j), problem.ineq_upper(j)));
   }
   const Eigen::VectorXd gradient_of_lagrangian =
       problem.hessian * x + problem.gradient + problem.eq_matrix.transpose() * eq_multipliers +
@@ -274,8 +272,8 @@ inline KktResiduals CheckKkt(const DenseQpProblem& problem, const Eigen::VectorX
 }
 
 inline KktResiduals CheckKkt(const DenseQpProblem& problem, const DenseQpSolver& solver) {
-  return CheckKkt(problem, solver.solution(), solver.eq_multipliers(),
-                  solver.bound_multipliers(), solver.ineq_multipliers());
+  return CheckKkt(problem, solver.solution(), solver.eq_multipliers(), solver.bound_multipliers(),
+                  solver.ineq_multipliers());
 }
 
 }  // namespace lipwalk::qp::testing

@@ -2,12 +2,13 @@
 // J J' = H^{-1} (J = L^{-T} Q with Q orthogonal), J' N = [R; 0] with R upper triangular and
 // positive on its diagonal, and the primal direction J2 J2' n orthogonal to every working normal.
 
+#include "qp/working_set_factorization.h"
+
 #include <gtest/gtest.h>
 
 #include <random>
 #include <vector>
 
-#include "qp/working_set_factorization.h"
 #include "qp_testing.h"
 
 namespace lipwalk::qp::internal {
@@ -30,8 +31,8 @@ TEST(WorkingSetFactorizationTest, InvariantsHoldThroughAppendsAndRemovals) {
   Eigen::VectorXd direction(n);
 
   for (int step = 0; step < 400; ++step) {
-    const bool append = normals.empty() || (normals.size() < static_cast<std::size_t>(n) &&
-                                            UniformInt(rng, 0, 2) > 0);
+    const bool append = normals.empty() ||
+                        (normals.size() < static_cast<std::size_t>(n) && UniformInt(rng, 0, 2) > 0);
     if (append) {
       Eigen::VectorXd normal = Gaussian(rng, n, 1);
       if (step % 5 == 0) {  // a bound's normal, through the O(n) path
@@ -77,8 +78,8 @@ TEST(WorkingSetFactorizationTest, InvariantsHoldThroughAppendsAndRemovals) {
       factorization.Project(normal, &projection);
       factorization.PrimalDirection(projection, &direction);
       ASSERT_LE((working.transpose() * direction).norm(), 1e-10 * (1.0 + direction.norm()));
-      ASSERT_NEAR(normal.dot(direction), factorization.NullSpaceNorm(projection) *
-                                             factorization.NullSpaceNorm(projection),
+      ASSERT_NEAR(normal.dot(direction),
+                  factorization.NullSpaceNorm(projection) * factorization.NullSpaceNorm(projection),
                   1e-10 * (1.0 + normal.dot(direction)));
     }
   }

@@ -8,7 +8,10 @@
 
 #include <filesystem>
 #include <fstream>
+#include <cmath>
 #include <sstream>
+#include <utility>
+#include <vector>
 
 namespace lipwalk::sim {
 namespace {
@@ -110,6 +113,41 @@ TEST(WalkRunnerTest, AFallIsDetectedAndTheRunStopsInDampingMode) {
   // The run ends shortly after the fall (0.5 s of damping), not at the configured duration.
   EXPECT_LT(summary.duration_s, summary.fall_time_s + 0.6);
   EXPECT_FALSE(summary.segments.back().complete);
+}
+
+}  // namespace
+}  // namespace lipwalk::sim
+
+namespace lipwalk::sim {
+namespace {
+
+TEST(WalkRunnerTest, ACleanStopEndsStandingStill) {
+  WalkScenario scenario = Scenario(14.0, 0.2, 0.0);
+  scenario.stop_at_end_s = 5.0;  // walk 6 s at 0.2 m/s, then stop
+  const std::filesystem::path dir = TempDir("stop");
+  RunOptions options;
+  options.out_dir = dir.string();
+  const WalkSummary summary = RunWalk(scenario, {}, options);
+  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
+  EXPECT_TRUE(summary.stopped);
+  // Standing still over the last second: the base moves less than 1 cm.
+  std::ifstream log(dir / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  std::vector<std::pair<double, double>> xy_last_second;
+  while (std::getline(log, line)) {
+    std::stringstream row(line);
+    std::string t, x, y;
+    std::getline(row, t, ',');
+    std::getline(row, x, ',');
+    std::getline(row, y, ',');
+    if (std::stod(t) >= scenario.duration_s - 1.0) xy_last_second.emplace_back(std::stod(x), std::stod(y));
+  }
+  ASSERT_GT(xy_last_second.size(), 50u);
+  EXPECT_LT(std::hypot(xy_last_second.back().first - xy_last_second.front().first,
+                       xy_last_second.back().second - xy_last_second.front().second),
+            0.01);
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

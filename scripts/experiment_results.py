@@ -1,0 +1,391 @@
+#!/usr/bin/python3
+"""The numbers of one `lipwalk experiment` from its runs' log.csv and summary.json.
+
+Usage: /usr/bin/python3 scripts/experiment_results.py EXPERIMENT_DIR
+
+EXPERIMENT_DIR/experiment.json (written by `lipwalk experiment`) names the experiment and its
+runs (sub-folders holding what `lipwalk walk --out` writes). This script writes
+EXPERIMENT_DIR/results.json and EXPERIMENT_DIR/report.md (the paper's number beside ours, and
+the runs' plots if scripts/report.py drew them). Each number is computed here and only here,
+except the per-segment mean velocities, which are the walk runner's (summary.json).
+
+The numbers need only the standard library; the one extra figure (paper-adaptation: the error
+with the regulator off and on) is drawn if matplotlib is there, and skipped with a note if not.
+
+Exit codes: 0 written; 2 bad input (no experiment.json, a run's log missing or lacking columns).
+"""
+import json
+import math
+import os
+import sys
+
+sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+import report  # noqa: E402  (the log helpers; matplotlib is not imported by them)
+
+InputError = report.InputError
+
+# The paper's reported results ("Neural adaptive control of 3D underactuated bipedal walking").
+PAPER = {
+    "paper-velocity": "vx 0, 0.15, 0.25, 0.3 m/s tracked, changed on the fly (a figure; no "
+                      "tracking error is reported)",
+    "paper-lateral": "lateral walking shown (a figure; no number is reported)",
+    "paper-periodicity": "periodic joint phase portraits at 0.1 m/s after convergence (a "
+                         "figure; no number is reported)",
+    "paper-adaptation": "lateral ||e|| with the regulator learning: 0.10 at 40 s, 0.06 at 240 s "
+                        "(simulation); 0.12 at 80 s -> 0.08 at 276 s on hardware",
+}
+PAPER_ADAPTATION = {"error_on_40s": 0.10, "error_on_240s": 0.06}
+
+ADAPTATION_WINDOWS = {"40s": (35.0, 45.0), "240s": (235.0, 245.0)}
+PERIODICITY_WINDOW_S = 20.0
+
+
+def md_escape(text):
+    return text.replace("|", "\\|")
+
+
+def fmt(value, digits=3):
+    return report.fmt(value, digits)
+
+
+def load_runs(exp_dir):
+    manifest_path = os.path.join(exp_dir, "experiment.json")
+    if not os.path.isfile(manifest_path):
+        raise InputError(f"'{manifest_path}' does not exist (run `lipwalk experiment NAME "
+                         f"--out {exp_dir}` first)")
+    with open(manifest_path) as f:
+        manifest = json.load(f)
+    runs = {}
+    for run in manifest["runs"]:
+        run_dir = os.path.join(exp_dir, run["dir"])
+        summary = report.load_summary(run_dir)
+        if summary is None:
+            raise InputError(f"'{run_dir}/summary.json' does not exist")
+        runs[run["name"]] = {"spec": run, "dir": run_dir, "log": report.load_log(run_dir),
+                             "summary": summary}
+    return manifest, runs
+
+
+def run_status(run):
+    s = run["summary"]
+    return {"fell": bool(s.get("fell")), "fall_time_s": s.get("fall_time_s"),
+            "duration_s": s.get("duration_s"), "steps": s.get("steps"),
+            "mean_lateral_error_after_10s": s.get("mean_lateral_error_after_10s"),
+            "overrides": run["spec"].get("overrides", [])}
+
+
+def reached(run, t_end):
+    """The run simulated up to t_end without falling before it."""
+    s = run["summary"]
+    fall = s.get("fall_time_s")
+    return run["log"]["t"][-1] >= t_end - 0.02 and (not s.get("fell") or fall is None
+                                                     or fall > t_end)
+
+
+# ---------------------------------------------------------------------------------------------
+# Per experiment.
+
+def velocity_segments(run, axis):
+    """Per command segment: the walk runner's mean velocity over the segment's last 10 s."""
+    segments = []
+    for s in run["summary"].get("segments", []):
+        segments.append({
+            "t_start_s": s["t_start_s"], "t_end_s": s["t_end_s"],
+            "window_start_s": s["window_start_s"], "complete": bool(s["complete"]),
+            "cmd_vx_mps": s["cmd_vx_mps"], "cmd_vy_mps": s["cmd_vy_mps"],
+            "mean_vx_mps": s["mean_vx_mps"], "mean_vy_mps": s["mean_vy_mps"],
+            "error_vx_mps": s["error_vx_mps"], "error_vy_mps": s["error_vy_mps"]})
+    errors = [seg[f"error_v{axis}_mps"] for seg in segments if seg["complete"]]
+    rms = math.sqrt(sum(e * e for e in errors) / len(errors)) if errors else None
+    return segments, rms
+
+
+def results_velocity(runs, axis):
+    run = runs["walk"]
+    segments, rms = velocity_segments(run, axis)
+    return {f"segments": segments, f"rms_error_v{axis}_mps": rms,
+            "fell": bool(run["summary"].get("fell"))}
+
+
+def results_periodicity(runs):
+    run = runs["walk"]
+    log = run["log"]
+    t = log["t"]
+    s = run["summary"]
+    t_end = s["fall_time_s"] if s.get("fell") and s.get("fall_time_s") is not None else t[-1]
+    t_start = t_end - PERIODICITY_WINDOW_S
+    events = [i for i in report.step_events(log) if t_start <= t[i] <= t_end]
+    # A Poincare section at mid-step: the joint state halfway between two touchdowns.
+    mids = []
+    for a, b in zip(events, events[1:]):
+        t_mid = 0.5 * (t[a] + t[b])
+        i = min(range(a, b + 1), key=lambda k: abs(t[k] - t_mid))
+        mids.append(i)
+    rows = [i for i in range(len(t)) if t_start <= t[i] <= t_end]
+    per_joint = {}
+    sq_q, sq_qd, sq_rel_q, sq_rel_qd, n_pairs = [], [], [], [], 0
+    for side in report.SIDES:
+        for joint in report.PORTRAIT_JOINTS:
+            q = log[f"q_{side}_{joint}"]
+            qd = log[f"qd_{side}_{joint}"]
+            dq = [q[mids[k + 2]] - q[mids[k]] for k in range(len(mids) - 2)]
+            dqd = [qd[mids[k + 2]] - qd[mids[k]] for k in range(len(mids) - 2)]
+            n_pairs = len(dq)
+            if not dq or not rows:
+                per_joint[f"{side}_{joint}"] = None
+                continue
+            rom_q = max(q[i] for i in rows) - min(q[i] for i in rows)
+            rom_qd = max(qd[i] for i in rows) - min(qd[i] for i in rows)
+            rms_q = math.sqrt(sum(d * d for d in dq) / len(dq))
+            rms_qd = math.sqrt(sum(d * d for d in dqd) / len(dqd))
+            per_joint[f"{side}_{joint}"] = {
+                "rms_q_rad": rms_q, "rms_qd_radps": rms_qd,
+                "range_q_rad": rom_q, "range_qd_radps": rom_qd,
+                "relative_q": rms_q / rom_q if rom_q > 0 else None,
+                "relative_qd": rms_qd / rom_qd if rom_qd > 0 else None}
+            sq_q.append(rms_q ** 2)
+            sq_qd.append(rms_qd ** 2)
+            if rom_q > 0 and rom_qd > 0:
+                sq_rel_q.append((rms_q / rom_q) ** 2)
+                sq_rel_qd.append((rms_qd / rom_qd) ** 2)
+    step_times = [t[b] - t[a] for a, b in zip(events, events[1:])]
+    strides = [step_times[k] + step_times[k + 1] for k in range(len(step_times) - 1)]
+    stride_mean = report.mean(strides)
+    stride_std = (math.sqrt(sum((x - stride_mean) ** 2 for x in strides) / len(strides))
+                  if strides else None)
+    i0, i1 = rows[0], rows[-1]
+    span = t[i1] - t[i0]
+    rms = lambda values: math.sqrt(sum(values) / len(values)) if values else None  # noqa: E731
+    return {
+        "window_s": [t_start, t_end],
+        "steps_in_window": len(events),
+        "stride_pairs": n_pairs,
+        "periodicity_q_rms_rad": rms(sq_q),
+        "periodicity_qd_rms_radps": rms(sq_qd),
+        "periodicity_q_relative": rms(sq_rel_q),
+        "periodicity_qd_relative": rms(sq_rel_qd),
+        "per_joint": per_joint,
+        "stride_time_mean_s": stride_mean,
+        "stride_time_std_s": stride_std,
+        "mean_vx_mps_in_window": (log["base_x"][i1] - log["base_x"][i0]) / span if span > 0
+        else None,
+        "mean_vy_mps_in_window": (log["base_y"][i1] - log["base_y"][i0]) / span if span > 0
+        else None,
+        "cmd_vx_mps": log["cmd_vx"][rows[-1]],
+        "fell": bool(s.get("fell")),
+    }
+
+
+def window_error(run, window):
+    """Mean lateral ||e|| over the touchdowns in [t0, t1], and their count; None if not reached."""
+    t0, t1 = window
+    log = run["log"]
+    if not reached(run, t1):
+        return None, 0
+    errors = [log["lateral_error"][i] for i in report.step_events(log)
+              if t0 <= log["t"][i] <= t1]
+    return report.mean(errors), len(errors)
+
+
+def results_adaptation(runs):
+    out = {}
+    for tag, name in (("off", "regulator-off"), ("on", "regulator-on")):
+        run = runs[name]
+        for label, window in ADAPTATION_WINDOWS.items():
+            value, count = window_error(run, window)
+            out[f"error_{tag}_{label}"] = value
+            out[f"steps_{tag}_{label}"] = count
+        out[f"fell_{tag}"] = bool(run["summary"].get("fell"))
+        out[f"fall_time_{tag}_s"] = run["summary"].get("fall_time_s")
+    out["windows_s"] = {k: list(v) for k, v in ADAPTATION_WINDOWS.items()}
+    out["paper_error_on_40s"] = PAPER_ADAPTATION["error_on_40s"]
+    out["paper_error_on_240s"] = PAPER_ADAPTATION["error_on_240s"]
+    for label in ADAPTATION_WINDOWS:
+        off, on = out[f"error_off_{label}"], out[f"error_on_{label}"]
+        out[f"on_below_off_{label}"] = (on < off) if off is not None and on is not None else None
+        out[f"reduction_{label}_percent"] = (100.0 * (1.0 - on / off)
+                                             if off and on is not None else None)
+    return out
+
+
+# ---------------------------------------------------------------------------------------------
+# The adaptation figure (optional: needs matplotlib).
+
+def plot_adaptation(runs, out_path):
+    try:
+        import numpy as np
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        return f"(the comparison figure was skipped: {e}; install python3-matplotlib)"
+    fig, ax = plt.subplots(figsize=(11, 5))
+    for name, color in (("regulator-off", "tab:red"), ("regulator-on", "tab:blue")):
+        log = runs[name]["log"]
+        events = report.step_events(log)
+        if not events:
+            continue
+        te = np.asarray(log["t"])[events]
+        err = np.asarray(log["lateral_error"])[events]
+        ax.plot(te, err, ".", ms=2, color=color, alpha=0.25)
+        ax.plot(te, report.moving_average(np, te, err, 10.0), color=color, lw=1.6,
+                label=f"{runs[name]['spec']['label']}: 10 s moving mean of ||e||")
+        if runs[name]["summary"].get("fell"):
+            ax.axvline(runs[name]["summary"]["fall_time_s"], color=color, ls=":",
+                       label=f"{name} fell")
+    for label, (t0, t1) in ADAPTATION_WINDOWS.items():
+        ax.axvspan(t0, t1, color="0.85", zorder=0)
+    ax.plot([40.0, 240.0], [PAPER_ADAPTATION["error_on_40s"], PAPER_ADAPTATION["error_on_240s"]],
+            "k*", ms=12, label="paper (simulation, regulator on): 0.10, 0.06")
+    ax.set_title("Lateral pre-impact error ||e||, frontal regulator off vs on "
+                 "(grey: the 10 s windows)")
+    ax.set_xlabel("time (s)")
+    ax.set_ylabel("||e|| (m, m/s)")
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+    return None
+
+
+# ---------------------------------------------------------------------------------------------
+# The Markdown page.
+
+def image(exp_dir, rel, caption):
+    if os.path.isfile(os.path.join(exp_dir, rel)):
+        return [f"![{caption}]({rel})", ""]
+    return [f"({caption}: not drawn; see the messages of `lipwalk experiment`)", ""]
+
+
+def write_report(exp_dir, manifest, runs, results):
+    name = manifest["experiment"]
+    lines = [f"# Experiment {name}", "", md_escape(manifest["description"]), "",
+             f"Reproduce: `lipwalk experiment {name} --out DIR`"
+             + "".join(f" `--set {o}`" for o in manifest.get("overrides", []))
+             + f" (configuration `{manifest['config']}`).", "",
+             f"Paper: {md_escape(PAPER[name])}.", ""]
+    lines += ["## Runs", "", "| run | overrides | simulated (s) | steps | fell | report |",
+              "|---|---|---|---|---|---|"]
+    for run_name, run in runs.items():
+        st = results["runs"][run_name]
+        fell = f"yes, at {fmt(st['fall_time_s'], 2)} s" if st["fell"] else "no"
+        rep = (f"[{run['spec']['dir']}/report.md]({run['spec']['dir']}/report.md)"
+               if os.path.isfile(os.path.join(run["dir"], "report.md")) else "not drawn")
+        lines.append(f"| {run_name} | {', '.join(st['overrides']) or '-'} | "
+                     f"{fmt(st['duration_s'], 1)} | {st['steps']} | {fell} | {rep} |")
+    lines += ["", "## Paper vs ours", ""]
+    if name in ("paper-velocity", "paper-lateral"):
+        axis = "x" if name == "paper-velocity" else "y"
+        lines += [f"Ours: mean base velocity over each segment's last 10 s (or its second half), "
+                  "from displacement (the walk runner's summary.json). The paper tracks the "
+                  "command (its number is the command).", "",
+                  f"| segment (s) | window (s) | paper: command v{axis} (m/s) | "
+                  f"ours: mean vx (m/s) | ours: mean vy (m/s) | error v{axis} (m/s) |",
+                  "|---|---|---|---|---|---|"]
+        for seg in results["segments"]:
+            if seg["complete"]:
+                ours = (fmt(seg["mean_vx_mps"]), fmt(seg["mean_vy_mps"]),
+                        fmt(seg[f"error_v{axis}_mps"]))
+            else:
+                ours = ("not reached", "not reached", "n/a")
+            lines.append(f"| {fmt(seg['t_start_s'], 1)}-{fmt(seg['t_end_s'], 1)} | "
+                         f"{fmt(seg['window_start_s'], 1)}-{fmt(seg['t_end_s'], 1)} | "
+                         f"{fmt(seg[f'cmd_v{axis}_mps'], 2)} | {ours[0]} | {ours[1]} | "
+                         f"{ours[2]} |")
+        lines += ["", f"RMS tracking error of v{axis} over the segments: "
+                  f"{fmt(results[f'rms_error_v{axis}_mps'])} m/s.", ""]
+        lines += image(exp_dir, "walk/plots/velocity.png", "commanded vs measured velocity")
+        if name == "paper-lateral":
+            lines += image(exp_dir, "walk/plots/footsteps.png", "footsteps")
+    elif name == "paper-periodicity":
+        w = results["window_s"]
+        lines += [f"Window: t = {fmt(w[0], 1)} to {fmt(w[1], 1)} s "
+                  f"({results['steps_in_window']} touchdowns). Periodicity: the RMS distance "
+                  "between the joint states (hip pitch, hip roll, knee, both legs) sampled at "
+                  "mid-step, one stride (two steps) apart; relative: divided by the joint's range "
+                  "over the window (0 = a closed orbit).", "",
+                  "| quantity | paper | ours |", "|---|---|---|",
+                  f"| phase portraits | periodic (closed orbits) | see below |",
+                  f"| stride distance, angles (rad RMS) | - | "
+                  f"{fmt(results['periodicity_q_rms_rad'], 4)} |",
+                  f"| stride distance, velocities (rad/s RMS) | - | "
+                  f"{fmt(results['periodicity_qd_rms_radps'], 4)} |",
+                  f"| relative to range, angles | - | "
+                  f"{fmt(results['periodicity_q_relative'], 4)} |",
+                  f"| relative to range, velocities | - | "
+                  f"{fmt(results['periodicity_qd_relative'], 4)} |",
+                  f"| stride time (s), mean / std | - | {fmt(results['stride_time_mean_s'])} / "
+                  f"{fmt(results['stride_time_std_s'], 4)} |",
+                  f"| mean vx in the window (m/s; command {fmt(results['cmd_vx_mps'], 2)}) | 0.1 | "
+                  f"{fmt(results['mean_vx_mps_in_window'])} |", ""]
+        lines += image(exp_dir, "walk/plots/phase_portraits.png", "phase portraits, last 20 s")
+    elif name == "paper-adaptation":
+        r = results
+        lines += ["Ours: mean of the lateral pre-impact error norm ||e|| over the touchdowns in "
+                  "a 10 s window centred at 40 s ([35, 45] s) and at 240 s ([235, 245] s); n/a "
+                  "if the run fell or ended before the window did.", "",
+                  "| lateral \\|\\|e\\|\\| | paper (simulation, regulator on) | ours, regulator "
+                  "off | ours, regulator on | on below off |", "|---|---|---|---|---|"]
+        for label, paper in (("40s", r["paper_error_on_40s"]),
+                             ("240s", r["paper_error_on_240s"])):
+            below = r[f"on_below_off_{label}"]
+            lines.append(f"| at {label[:-1]} s | {fmt(paper, 2)} | "
+                         f"{fmt(r[f'error_off_{label}'])} ({r[f'steps_off_{label}']} steps) | "
+                         f"{fmt(r[f'error_on_{label}'])} ({r[f'steps_on_{label}']} steps) | "
+                         f"{'n/a' if below is None else ('yes' if below else 'NO')} |")
+        lines += ["", f"Fell: regulator off {fmt(r['fell_off'])}, regulator on "
+                  f"{fmt(r['fell_on'])}.", ""]
+        if results.get("figure_note"):
+            lines += [results["figure_note"], ""]
+        lines += image(exp_dir, "plots/lateral_error_off_vs_on.png",
+                       "lateral error, regulator off vs on")
+    lines += ["The numbers are in `results.json`; each run's own plots are in its report.", ""]
+    with open(os.path.join(exp_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+def main(argv):
+    if len(argv) != 1:
+        print("usage: experiment_results.py EXPERIMENT_DIR", file=sys.stderr)
+        return 2
+    exp_dir = argv[0]
+    try:
+        manifest, runs = load_runs(exp_dir)
+    except InputError as e:
+        print(f"experiment_results.py: error: {e}", file=sys.stderr)
+        return 2
+    name = manifest["experiment"]
+    if name == "paper-velocity":
+        numbers = results_velocity(runs, "x")
+    elif name == "paper-lateral":
+        numbers = results_velocity(runs, "y")
+    elif name == "paper-periodicity":
+        numbers = results_periodicity(runs)
+    elif name == "paper-adaptation":
+        numbers = results_adaptation(runs)
+        os.makedirs(os.path.join(exp_dir, "plots"), exist_ok=True)
+        note = plot_adaptation(runs, os.path.join(exp_dir, "plots",
+                                                  "lateral_error_off_vs_on.png"))
+        if note:
+            numbers["figure_note"] = note
+    else:
+        print(f"experiment_results.py: error: unknown experiment '{name}' in experiment.json",
+              file=sys.stderr)
+        return 2
+    results = {"experiment": name, "description": manifest["description"],
+               "paper": PAPER[name],
+               "runs": {run_name: run_status(run) for run_name, run in runs.items()}}
+    results.update(numbers)
+    with open(os.path.join(exp_dir, "results.json"), "w") as f:
+        json.dump(results, f, indent=2, sort_keys=False)
+        f.write("\n")
+    write_report(exp_dir, manifest, runs, results)
+    print(json.dumps({k: v for k, v in results.items()
+                      if k not in ("runs", "segments", "per_joint", "description", "paper")},
+                     indent=2))
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,128 @@
+// `lipwalk report` and `lipwalk experiment` as the real binary: clear messages and non-zero exits
+// for a missing folder or an unknown experiment, and the plots + report.md of a short real walk
+// (skipped, with a message, when /usr/bin/python3 has no matplotlib).
+
+#include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+#include <string>
+
+namespace lipwalk::app {
+namespace {
+
+namespace fs = std::filesystem;
+
+struct Outcome {
+  int exit_code;
+  std::string out;
+  std::string err;
+};
+
+Outcome Run(const std::string& command_line) {
+  char err_path[] = "/tmp/lipwalk_cli_report_test_XXXXXX";
+  const int fd = mkstemp(err_path);
+  if (fd < 0) throw std::runtime_error("mkstemp failed");
+  close(fd);
+  const std::string command = command_line + " 2>" + err_path;
+  FILE* pipe = popen(command.c_str(), "r");
+  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
+  std::string out;
+  char buffer[4096];
+  std::size_t read = 0;
+  while ((read = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, read);
+  const int status = pclose(pipe);
+  std::ifstream err_file(err_path);
+  std::stringstream err;
+  err << err_file.rdbuf();
+  std::remove(err_path);
+  return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
+}
+
+Outcome RunLipwalk(const std::string& args) { return Run(std::string(LIPWALK_BINARY) + " " + args); }
+
+fs::path TempDir(const std::string& stem) {
+  char path[256];
+  std::snprintf(path, sizeof(path), "/tmp/lipwalk_%s_XXXXXX", stem.c_str());
+  if (mkdtemp(path) == nullptr) throw std::runtime_error("mkdtemp failed");
+  return path;
+}
+
+bool PlottingAvailable() {
+  return Run("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null").exit_code == 0;
+}
+
+TEST(ReportCommand, MissingFolderFailsWithAClearMessage) {
+  const Outcome run = RunLipwalk("report /nonexistent/lipwalk_run");
+  EXPECT_NE(run.exit_code, 0);
+  EXPECT_NE(run.err.find("/nonexistent/lipwalk_run"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("not a folder"), std::string::npos) << run.err;
+}
+
+TEST(ReportCommand, FolderWithoutLogFailsWithAClearMessage) {
+  const fs::path dir = TempDir("report_empty");
+  const Outcome run = RunLipwalk("report " + dir.string());
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("log.csv"), std::string::npos) << run.err;
+  fs::remove_all(dir);
+}
+
+TEST(ReportCommand, LogLackingColumnsFailsNamingThem) {
+  if (!PlottingAvailable()) GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/numpy";
+  const fs::path dir = TempDir("report_bad");
+  std::ofstream(dir / "log.csv") << "t,base_x\n0.0,0.0\n";
+  const Outcome run = RunLipwalk("report " + dir.string());
+  EXPECT_EQ(run.exit_code, 2) << run.err;
+  EXPECT_NE(run.err.find("lacks the column(s)"), std::string::npos) << run.err;
+  EXPECT_NE(run.err.find("lateral_error"), std::string::npos) << run.err;
+  fs::remove_all(dir);
+}
+
+TEST(ReportCommand, ShortRealRunGetsItsPlotsAndReport) {
+  if (!PlottingAvailable()) {
+    GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/numpy (Debian: python3-matplotlib "
+                    "python3-numpy, see scripts/install-deps.sh)";
+  }
+  const fs::path dir = TempDir("report_run");
+  const Outcome walk = RunLipwalk("walk --duration 4 --out " + dir.string() + " --quiet");
+  ASSERT_TRUE(walk.exit_code == 0 || walk.exit_code == 3) << walk.err;  // a fall still logs
+  const Outcome report = RunLipwalk("report " + dir.string());
+  ASSERT_EQ(report.exit_code, 0) << report.err << report.out;
+  for (const char* png : {"velocity.png", "phase_portraits.png", "lateral_lip.png",
+                          "footsteps.png", "torques.png"}) {
+    const fs::path path = dir / "plots" / png;
+    ASSERT_TRUE(fs::is_regular_file(path)) << path;
+    std::ifstream file(path, std::ios::binary);
+    char magic[8] = {};
+    file.read(magic, sizeof(magic));
+    EXPECT_EQ(std::string(magic + 1, 3), "PNG") << path;
+    EXPECT_GT(fs::file_size(path), 10000u) << path;
+  }
+  std::ifstream markdown(dir / "report.md");
+  std::stringstream text;
+  text << markdown.rdbuf();
+  for (const char* png : {"velocity.png", "phase_portraits.png", "lateral_lip.png",
+                          "footsteps.png", "torques.png"}) {
+    EXPECT_NE(text.str().find(std::string("](plots/") + png + ")"), std::string::npos) << png;
+  }
+  EXPECT_NE(text.str().find("| steps |"), std::string::npos) << "the summary.json table";
+  fs::remove_all(dir);
+}
+
+TEST(ExperimentCommand, UnknownNameFailsListingTheNames) {
+  const Outcome run = RunLipwalk("experiment nope");
+  EXPECT_EQ(run.exit_code, 2);
+  EXPECT_NE(run.err.find("'nope'"), std::string::npos) << run.err;
+  for (const char* name :
+       {"paper-velocity", "paper-lateral", "paper-periodicity", "paper-adaptation"}) {
+    EXPECT_NE(run.err.find(name), std::string::npos) << name << "\n" << run.err;
+  }
+}
+
+}  // namespace
+}  // namespace lipwalk::app
