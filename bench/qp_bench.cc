@@ -7,9 +7,9 @@
 //                       about 1 % of their range per solve, as from one 1 ms IK tick to the
 //                       next), each warm started from the previous solve.
 //   ColdOnSequence/...  the same sequence solved cold, to isolate what the warm start saves.
-// The argument is 100x the scale of g against H, which sets how many constraints are active:
-// 1 is lightly constrained (a handful of active bounds, like the IK away from its limits), 30
-// medium, 1000 heavily (a vertex solution with about n active constraints, the worst case).
+// The argument is 100x the scale of g against H, which sets how many inequalities are active at
+// the solution (the "active" counter adds the 6 equalities): about 1 at 1 (like the IK away from
+// its limits), 11 at 30, 24 at 1000 (nearly a vertex: about n active constraints in all).
 // The problems are few enough to stay in cache, as the IK's problem is when it has just filled it.
 //
 // Run: build-qp/bench/qp_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
@@ -32,6 +32,7 @@ constexpr int kVariables = 32;
 constexpr int kEqualities = 6;
 constexpr int kRows = 8;
 constexpr double kInf = std::numeric_limits<double>::infinity();
+constexpr double kTwoPi = 6.283185307179586;
 
 Eigen::MatrixXd Gaussian(std::mt19937_64& rng, int rows, int cols) {
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -136,7 +137,7 @@ std::vector<DenseQpProblem> Sequence(double gradient_scale) {
   std::vector<DenseQpProblem> problems;
   for (int k = 0; k < kTicks; ++k) {
     problems.emplace_back(kVariables, kEqualities, kRows);
-    family.Instance(2.0 * M_PI * k / kTicks, &problems.back());
+    family.Instance(kTwoPi * k / kTicks, &problems.back());
   }
   return problems;
 }
@@ -168,6 +169,7 @@ void ColdOnSequence(benchmark::State& state) { SolveSequence(state, QpStart::kCo
 
 BENCHMARK(Cold)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Arg(100)->Arg(1000);
 BENCHMARK(Warm)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Arg(100)->Arg(1000);
+BENCHMARK(ColdOnSequence)->Arg(1)->Arg(30)->Arg(1000);
 
 }  // namespace
 }  // namespace lipwalk::qp

@@ -9,7 +9,7 @@ sim:
   model: ""               # scene MJCF path; empty: the shipped models/scene.xml
   log_rate_hz: 100        # rows per second of log.csv, [10, 1000]
   friction: 1.0           # floor sliding friction coefficient, [0.05, 3]
-  stop_at_end_s: 4.0      # the last seconds: clean stop, then stand (0: walk to the end)
+  stop_at_end_s: 4.0      # the last seconds: clean stop, stepping in place (0: to the end)
 
 # Piecewise-constant velocity command: each entry holds from t_s (simulated time) until the next;
 # sorted by t_s. vx [-1.5, 1.5], vy [-0.6, 0.6] (+y left); yaw_rate_radps must be 0 (no turning

@@ -48,7 +48,7 @@ const Schema<SimConfig>& SchemaOf() {
       Number("log_rate_hz", &S::log_rate_hz, Closed(10.0, 1000.0), "rows per second of log.csv"),
       Number("friction", &S::friction, Closed(0.05, 3.0), "floor sliding friction coefficient"),
       Number("stop_at_end_s", &S::stop_at_end_s, Closed(0.0, 3600.0),
-             "last seconds: clean stop, then stand (0: walk to the end)"),
+             "last seconds: clean stop, stepping in place (0: walk to the end)"),
   }};
   return schema;
 }
@@ -301,7 +301,7 @@ WalkConfig DemoConfig() {
   config.sim.duration_s = 30.0;
   // Stand and step in place (gait.stand_s + gait.step_in_place_s = 3 s), then walk.
   config.command = {{0.0, 0.0, 0.0, 0.0}, {3.0, 0.1, 0.0, 0.0}, {15.0, 0.2, 0.0, 0.0}};
-  config.sim.stop_at_end_s = 4.0;  // and ends with a clean stop, standing
+  config.sim.stop_at_end_s = 4.0;  // and ends with a clean stop, stepping in place
   return config;
 }
 

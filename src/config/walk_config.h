@@ -19,7 +19,7 @@ struct SimConfig {
   std::string model;  // scene MJCF path as written; empty = the shipped models/scene.xml
   double log_rate_hz = 100.0;
   double friction = 1.0;  // floor sliding friction coefficient
-  double stop_at_end_s = 0.0;  // the last seconds: stop walking and stand; 0 walks to the end
+  double stop_at_end_s = 0.0;  // the last seconds: stop walking, step in place; 0 walks on
 };
 
 // One piece of the piecewise-constant velocity command: it holds from t_s (simulated time since

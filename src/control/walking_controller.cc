@@ -101,16 +101,13 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
     start_time_s_ = measurement.time_s;
     // Standing: hold the CoM where it starts (aiming at the feet's midpoint rolls the feet).
     stand_com_W_ = kinematics_.com_position_W();
-    stand_com_offset_W_ = stand_com_W_ - FeetMidpoint();
     qpos_reference_ = qpos_;
     joint_reference_ = measured_q_;
   }
   time_s_ = measurement.time_s - start_time_s_;
   UpdateCommand(command);
 
-  if (telemetry_.mode == GaitMode::kStanding && !stopped_ && time_s_ >= settings_.stand_s) {
-    StartStepping();
-  }
+  if (telemetry_.mode == GaitMode::kStanding && time_s_ >= settings_.stand_s) StartStepping();
   if (telemetry_.mode == GaitMode::kStepping) {
     telemetry_.time_in_step_s += settings_.control_dt_s;
     time_since_touchdown_s_ += settings_.control_dt_s;
@@ -123,18 +120,15 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
       SwitchStance();
       if (stop_requested_) ++steps_since_stop_;
     }
-    // A clean stop: once the command has ramped to zero and two steps have taken out the
-    // remaining motion, land in double support and stand, the CoM over the feet as at start.
+    // A clean stop: the command ramps to zero and the robot keeps stepping in place, the stable
+    // state of an underactuated walker. (Landing in double support and standing on the ankles
+    // was tried: the ankle strategy oscillated and fell within 2-3 s; see the issue notes.)
     const WalkCommand& applied = telemetry_.command_applied;
-    if (stop_requested_ && steps_since_stop_ >= 3 && telemetry_.time_in_step_s == 0.0 &&
-        std::abs(applied.vx_mps) < 1e-9 && std::abs(applied.vy_mps) < 1e-9) {
-      telemetry_.mode = GaitMode::kStanding;
+    if (stop_requested_ && steps_since_stop_ >= 3 && std::abs(applied.vx_mps) < 1e-9 &&
+        std::abs(applied.vy_mps) < 1e-9) {
       stopped_ = true;
-      stand_com_W_ = FeetMidpoint() + stand_com_offset_W_;
-      time_since_touchdown_s_ = 0.0;
-    } else {
-      PlanStep();
     }
+    PlanStep();
   }
 
   ik::IkTargets targets;
@@ -162,11 +156,6 @@ void WalkingController::UpdateCommand(const WalkCommand& command) {
   WalkCommand& applied = telemetry_.command_applied;
   applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);
   applied.vy_mps += std::clamp(wanted.vy_mps - applied.vy_mps, -max_change, max_change);
-}
-
-Eigen::Vector3d WalkingController::FeetMidpoint() const {
-  return 0.5 * (kinematics_.site_pose(model_->sole_site(Side::kLeft)).position_W +
-                kinematics_.site_pose(model_->sole_site(Side::kRight)).position_W);
 }
 
 void WalkingController::StartStepping() {

@@ -163,8 +163,8 @@ class WalkingController {
 
   // Fail safe: from now on only joint damping (no position control), for a fall or a fault.
   void EnterDampingMode() { telemetry_.mode = GaitMode::kDamping; }
-  // A clean stop: the command ramps to zero, the robot steps in place, then stands in double
-  // support (mode kStanding) for good.
+  // A clean stop: the command ramps to zero (at the acceleration limit) and the robot steps in
+  // place; stopped() once it has and three more steps have settled it.
   void RequestStop() { stop_requested_ = true; }
   bool stopped() const { return stopped_; }
 
@@ -184,7 +184,6 @@ class WalkingController {
 
   bool LoadMeasurement(const Measurement& measurement);
   void StartStepping();
-  Eigen::Vector3d FeetMidpoint() const;
   void SwitchStance();
   void UpdateCommand(const WalkCommand& command);
   void PlanStep();
@@ -227,7 +226,6 @@ class WalkingController {
   double start_time_s_ = 0.0;
   double time_s_ = 0.0;
   Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();
-  Eigen::Vector3d stand_com_offset_W_ = Eigen::Vector3d::Zero();  // CoM - feet midpoint at start
   bool stop_requested_ = false;
   bool stopped_ = false;
   int steps_since_stop_ = 0;

@@ -225,9 +225,11 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
   for (std::size_t i = 0; i < scenario.command.size(); ++i) {
     SegmentResult result;
     result.t_start_s = scenario.command[i].t_s;
-    result.t_end_s =
-        i + 1 < scenario.command.size() ? scenario.command[i + 1].t_s : scenario.duration_s;
-    if (result.t_start_s >= scenario.duration_s) break;
+    // The commanded part of the run ends where the clean stop begins.
+    const double walk_end_s = scenario.duration_s - scenario.stop_at_end_s;
+    result.t_end_s = std::min(
+        walk_end_s, i + 1 < scenario.command.size() ? scenario.command[i + 1].t_s : walk_end_s);
+    if (result.t_start_s >= walk_end_s) break;
     result.cmd_vx_mps = scenario.command[i].vx_mps;
     result.cmd_vy_mps = scenario.command[i].vy_mps;
     const double length = result.t_end_s - result.t_start_s;
@@ -262,7 +264,7 @@ std::string SummaryJson(const WalkSummary& summary) {
   json["fall_time_s"] = summary.fell ? nlohmann::json(summary.fall_time_s) : nlohmann::json();
   json["duration_s"] = summary.duration_s;
   json["steps"] = summary.steps;
-  json["stopped_standing"] = summary.stopped;
+  json["stopped"] = summary.stopped;
   json["max_horizontal_drift_m"] = summary.max_horizontal_drift_m;
   json["mean_lateral_error_after_10s"] = summary.mean_lateral_error;
   json["realtime_factor"] = summary.realtime_factor;

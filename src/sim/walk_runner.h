@@ -36,7 +36,7 @@ struct WalkScenario {
   std::string model_path;  // empty: the shipped scene
   double log_rate_hz = 100.0;
   double friction = 1.0;
-  double stop_at_end_s = 0.0;  // the last seconds: stop walking and stand (0: walk to the end)
+  double stop_at_end_s = 0.0;  // the last seconds: stop walking, step in place (0: walk on)
   std::vector<CommandSegment> command{CommandSegment{}};  // sorted by t_s
   std::vector<Disturbance> disturbances;
 };
@@ -58,7 +58,7 @@ struct SegmentResult {
 
 struct WalkSummary {
   bool fell = false;
-  bool stopped = false;  // a requested stop ended in standing
+  bool stopped = false;  // a requested stop ended in stepping in place at zero command
   double fall_time_s = -1.0;  // < 0: no fall
   double duration_s = 0.0;    // simulated time actually run
   int steps = 0;

@@ -234,7 +234,7 @@ TEST(RenderCliErrors, VideoBeyondTheOffscreenBufferIsRejected) {
 
 TEST(RenderCliErrors, VideoSaysHowToRunUnderXvfb) {
   TempDir dir;
-  const Outcome run = Shell("env -u DISPLAY " + std::string(LIPWALK_BINARY) +
+  const Outcome run = Shell("DISPLAY= " + std::string(LIPWALK_BINARY) +
                           " video --duration 0.1 --out " + ShellQuote(dir.path().string()));
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("DISPLAY is not set"), std::string::npos) << run.err;
@@ -244,7 +244,7 @@ TEST(RenderCliErrors, VideoSaysHowToRunUnderXvfb) {
 }
 
 TEST(RenderCliErrors, ViewerSaysHowToRunUnderXvfb) {
-  const Outcome run = Shell("env -u DISPLAY " + std::string(LIPWALK_BINARY) + " view --exit-after 1");
+  const Outcome run = Shell("DISPLAY= " + std::string(LIPWALK_BINARY) + " view --exit-after 1");
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("xvfb-run"), std::string::npos) << run.err;
 }

@@ -121,7 +121,7 @@ TEST(WalkRunnerTest, AFallIsDetectedAndTheRunStopsInDampingMode) {
 namespace lipwalk::sim {
 namespace {
 
-TEST(WalkRunnerTest, ACleanStopEndsStandingStill) {
+TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
   WalkScenario scenario = Scenario(14.0, 0.2, 0.0);
   scenario.stop_at_end_s = 5.0;  // walk 6 s at 0.2 m/s, then stop
   const std::filesystem::path dir = TempDir("stop");
@@ -130,7 +130,7 @@ TEST(WalkRunnerTest, ACleanStopEndsStandingStill) {
   const WalkSummary summary = RunWalk(scenario, {}, options);
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
   EXPECT_TRUE(summary.stopped);
-  // Standing still over the last second: the base moves less than 1 cm.
+  // Stepping in place over the last two seconds: the base stays within 10 cm.
   std::ifstream log(dir / "log.csv");
   std::string line;
   std::getline(log, line);
@@ -141,12 +141,14 @@ TEST(WalkRunnerTest, ACleanStopEndsStandingStill) {
     std::getline(row, t, ',');
     std::getline(row, x, ',');
     std::getline(row, y, ',');
-    if (std::stod(t) >= scenario.duration_s - 1.0) xy_last_second.emplace_back(std::stod(x), std::stod(y));
+    if (std::stod(t) >= scenario.duration_s - 2.0) {
+      xy_last_second.emplace_back(std::stod(x), std::stod(y));
+    }
   }
   ASSERT_GT(xy_last_second.size(), 50u);
   EXPECT_LT(std::hypot(xy_last_second.back().first - xy_last_second.front().first,
                        xy_last_second.back().second - xy_last_second.front().second),
-            0.01);
+            0.10);
   std::filesystem::remove_all(dir);
 }
 
