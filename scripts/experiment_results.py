@@ -33,8 +33,12 @@ PAPER = {
                          "figure; no number is reported)",
     "paper-adaptation": "lateral ||e|| with the regulator learning: 0.10 at 40 s, 0.06 at 240 s "
                         "(simulation); 0.12 at 80 s -> 0.08 at 276 s on hardware",
+    "robustness": "not in the paper; anchor: a Digit simulation study recovered from 15 N*s "
+                  "sagittal and 7.5 N*s lateral while stepping",
 }
 PAPER_ADAPTATION = {"error_on_40s": 0.10, "error_on_240s": 0.06}
+# The anchor of the robustness issue: a Digit simulation study recovered from these while stepping.
+ROBUSTNESS_ANCHOR_NS = {"sagittal": 15.0, "lateral": 7.5}
 
 ADAPTATION_WINDOWS = {"40s": (35.0, 45.0), "240s": (235.0, 245.0)}
 PERIODICITY_WINDOW_S = 20.0
@@ -250,6 +254,174 @@ def plot_adaptation(runs, out_path):
 
 
 # ---------------------------------------------------------------------------------------------
+# `lipwalk experiment robustness`: no logged runs; experiment.json holds each push trial and each
+# mismatch / terrain walk (the runner's summary numbers), and every aggregate is computed here.
+
+def results_robustness(manifest):
+    push = manifest["push"]
+    survival = {}
+    largest_all, largest_any = {}, {}
+    for direction in push["directions"]:
+        rows = []
+        for impulse in push["impulses_Ns"]:
+            cell = [t for t in manifest["push_trials"]
+                    if t["direction"] == direction and t["impulse_Ns"] == impulse]
+            survived = sum(1 for t in cell if not t["fell"])
+            phases_fell = [t["push_phase"] for t in cell if t["fell"]]
+            rows.append({"impulse_Ns": impulse, "trials": len(cell), "survived": survived,
+                         "rate": survived / len(cell) if cell else None,
+                         "fell_at_push_phase": phases_fell})
+        survival[direction] = rows
+        # Largest level whose every trial (and every lower level's) survived.
+        best = None
+        for row in rows:
+            if row["trials"] and row["survived"] == row["trials"]:
+                best = row["impulse_Ns"]
+            else:
+                break
+        largest_all[direction] = best
+        any_ok = [t["impulse_Ns"] for t in manifest["push_trials"]
+                  if t["direction"] == direction and not t["fell"]]
+        largest_any[direction] = max(any_ok) if any_ok else None
+
+    cases = {}
+    for run in manifest["cases"]:
+        entry = cases.setdefault(run["name"], {"group": run["group"], "label": run["label"]})
+        mean_vx = run["mean_vx_mps"]
+        key = "regulator_on" if run["frontal_regulator"] else "regulator_off"
+        entry[key] = {
+            "fell": run["fell"], "fall_time_s": run["fall_time_s"],
+            "mean_vx_mps": mean_vx,
+            "speed_error_mps": (mean_vx - run["cmd_vx_mps"]) if mean_vx is not None else None,
+            "mean_vy_mps": run["mean_vy_mps"],
+            "lateral_error": run["mean_lateral_error_after_10s"],
+            "steps": run["steps"],
+            "safety": run["safety"]}
+    failing = [name for name, c in cases.items()
+               if any(c.get(k, {}).get("fell") for k in ("regulator_on", "regulator_off"))]
+    return {"seed": manifest["seed"], "quick": manifest["quick"], "push_setup": push,
+            "survival": survival, "largest_survived_all_trials_Ns": largest_all,
+            "largest_survived_any_trial_Ns": largest_any,
+            "anchor_Ns": ROBUSTNESS_ANCHOR_NS, "cases": cases, "failing_cases": failing}
+
+
+def plot_robustness(results, out_path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        return f"(the survival figure was skipped: {e}; install python3-matplotlib)"
+    fig, ax = plt.subplots(figsize=(8, 4.5))
+    styles = {"+x": ("tab:blue", "o"), "-x": ("tab:green", "s"), "+y": ("tab:red", "^"),
+              "-y": ("tab:orange", "v")}
+    for direction, rows in results["survival"].items():
+        color, marker = styles.get(direction, ("k", "x"))
+        ax.plot([r["impulse_Ns"] for r in rows], [100.0 * (r["rate"] or 0.0) for r in rows],
+                marker=marker, color=color, label=f"push {direction}")
+    ax.axvline(ROBUSTNESS_ANCHOR_NS["sagittal"], color="tab:blue", ls=":",
+               label="anchor: Digit study, 15 N*s sagittal")
+    ax.axvline(ROBUSTNESS_ANCHOR_NS["lateral"], color="tab:red", ls=":",
+               label="anchor: Digit study, 7.5 N*s lateral")
+    trials = results["push_setup"]["trials_per_level"]
+    ax.set_title(f"Push recovery at {results['push_setup']['vx_mps']} m/s: survival over "
+                 f"{trials} trials per level (0.1 s pulses, random gait phase)", fontsize=10)
+    ax.set_xlabel("impulse on the torso (N*s)")
+    ax.set_ylabel("survived (%)")
+    ax.set_ylim(-5, 105)
+    ax.grid(alpha=0.3)
+    ax.legend(loc="best", fontsize=8)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+    return None
+
+
+def write_robustness_report(exp_dir, manifest, results):
+    push = results["push_setup"]
+    lines = ["# Experiment robustness", "", manifest["description"], "",
+             f"Reproduce: `lipwalk experiment robustness --out DIR`"
+             f"{' --quick' if results['quick'] else ''} (seed {results['seed']}, "
+             f"configs/experiments/robustness-push.yaml and robustness.yaml; the results do not "
+             f"depend on --threads).", ""]
+    if results["quick"]:
+        lines += ["**Quick version** (`--quick`): too few trials for rates; a smoke test.", ""]
+    lines += ["## Push recovery", "",
+              f"Walking at vx {push['vx_mps']} m/s; a {push['duration_s']} s force pulse on the "
+              f"torso (impulse = force x {push['duration_s']} s) starting at a uniformly random "
+              f"time in [{push['settle_s']}, {push['settle_s'] + push['phase_window_s']}) s (two "
+              f"steps: every gait phase of both stances), survived if no fall in the "
+              f"{push['survive_s']} s after it. {push['trials_per_level']} trials per level.", ""]
+    directions = list(results["survival"])
+    lines += ["| impulse (N*s) | " + " | ".join(f"push {d}: survived" for d in directions) + " |",
+              "|---|" + "---|" * len(directions)]
+    for i, impulse in enumerate(push["impulses_Ns"]):
+        cells = []
+        for d in directions:
+            row = results["survival"][d][i]
+            cells.append(f"{row['survived']}/{row['trials']} ({fmt(100.0 * row['rate'], 0)} %)"
+                         if row["trials"] else "-")
+        lines.append(f"| {fmt(impulse, 1)} | " + " | ".join(cells) + " |")
+    lines += ["", "Largest impulse survived in every trial (and at every lower level): " +
+              ", ".join(f"{d}: {fmt(results['largest_survived_all_trials_Ns'][d], 1)} N*s"
+                        for d in directions) + ".",
+              "Largest impulse survived in at least one trial: " +
+              ", ".join(f"{d}: {fmt(results['largest_survived_any_trial_Ns'][d], 1)} N*s"
+                        for d in directions) + ".",
+              f"Anchor (a Digit simulation study, while stepping): "
+              f"{ROBUSTNESS_ANCHOR_NS['sagittal']} N*s sagittal, "
+              f"{ROBUSTNESS_ANCHOR_NS['lateral']} N*s lateral.", ""]
+    lines += image(exp_dir, "plots/survival_vs_impulse.png", "survival vs impulse")
+    if results.get("figure_note"):
+        lines += [results["figure_note"], ""]
+    lines += ["## Model mismatch and terrain", "",
+              "vx 0.2 m/s; speed error = mean vx over the last 10 s minus the command; lateral "
+              "||e|| = mean frontal pre-impact error over the steps after 10 s. Each case with "
+              "the frontal neural regulator on and off. The mismatch is in the simulated world "
+              "only (the controller's model is the nominal one); a slope is a mismatch for the "
+              "gravity-aligned LIP and the level swing-foot plan.", "",
+              "| case | fell (on / off) | speed error on / off (m/s) | lateral \\|\\|e\\|\\| on / off "
+              "| mean vy on / off (m/s) |",
+              "|---|---|---|---|---|"]
+
+    def fell_text(run):
+        if not run:
+            return "-"
+        return f"FELL at {fmt(run['fall_time_s'], 1)} s" if run["fell"] else "no"
+
+    for name, c in results["cases"].items():
+        on, off = c.get("regulator_on", {}), c.get("regulator_off", {})
+        lines.append(
+            f"| {name}: {md_escape(c['label'])} | {fell_text(on)} / {fell_text(off)} | "
+            f"{fmt(on.get('speed_error_mps'))} / {fmt(off.get('speed_error_mps'))} | "
+            f"{fmt(on.get('lateral_error'))} / {fmt(off.get('lateral_error'))} | "
+            f"{fmt(on.get('mean_vy_mps'))} / {fmt(off.get('mean_vy_mps'))} |")
+    failing = results["failing_cases"]
+    lines += ["", "Cases that fell: " + (", ".join(failing) if failing else "none") + ".", "",
+              "The numbers are in `results.json`; every trial and walk is in `experiment.json`.",
+              ""]
+    with open(os.path.join(exp_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+def main_robustness(exp_dir, manifest):
+    results = {"experiment": "robustness", "description": manifest["description"]}
+    results.update(results_robustness(manifest))
+    os.makedirs(os.path.join(exp_dir, "plots"), exist_ok=True)
+    note = plot_robustness(results, os.path.join(exp_dir, "plots", "survival_vs_impulse.png"))
+    if note:
+        results["figure_note"] = note
+    with open(os.path.join(exp_dir, "results.json"), "w") as f:
+        json.dump(results, f, indent=2)
+        f.write("\n")
+    write_robustness_report(exp_dir, manifest, results)
+    print(json.dumps({k: results[k] for k in ("largest_survived_all_trials_Ns",
+                                              "largest_survived_any_trial_Ns",
+                                              "failing_cases")}, indent=2))
+    return 0
+
+
+# ---------------------------------------------------------------------------------------------
 # The Markdown page.
 
 def image(exp_dir, rel, caption):
@@ -350,6 +522,17 @@ def main(argv):
         print("usage: experiment_results.py EXPERIMENT_DIR", file=sys.stderr)
         return 2
     exp_dir = argv[0]
+    manifest_path = os.path.join(exp_dir, "experiment.json")
+    if os.path.isfile(manifest_path):
+        with open(manifest_path) as f:
+            early = json.load(f)
+        if early.get("experiment") == "robustness":
+            try:
+                return main_robustness(exp_dir, early)
+            except (KeyError, TypeError, ValueError) as e:
+                print(f"experiment_results.py: error: '{manifest_path}' is malformed: {e!r}",
+                      file=sys.stderr)
+                return 2
     try:
         manifest, runs = load_runs(exp_dir)
     except InputError as e:

@@ -7,11 +7,14 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <filesystem>
+#include <functional>
 #include <fstream>
 #include <iomanip>
 #include <iostream>
 #include <memory>
+#include <random>
 #include <string>
 #include <vector>
 
@@ -19,6 +22,7 @@
 #include "app/walk_setup.h"
 #include "common/error.h"
 #include "config/walk_config.h"
+#include "sim/robustness.h"
 #include "sim/walk_runner.h"
 
 namespace lipwalk::app {
@@ -61,6 +65,14 @@ const std::vector<Experiment>& Experiments() {
        {{"regulator-off", "frontal regulator off", {"footstep.frontal.adapt=false"}},
         {"regulator-on", "frontal regulator on", {"footstep.frontal.adapt=true"}}},
        {}},
+      // Not a list of logged walks: hundreds of short ones, run by RunRobustness below.
+      {"robustness",
+       "Push recovery at 0.3 m/s (torso impulses at random gait phases, sagittal +x/-x and "
+       "lateral +y, survival rate per impulse level), model mismatch (payload, friction, sensor "
+       "noise, actuation latency) and terrain (slopes, bumps) at 0.2 m/s for 30 s with the "
+       "frontal regulator on and off.",
+       {},
+       {}},
   };
   return experiments;
 }
@@ -86,7 +98,211 @@ struct ExperimentOptions {
   std::string out_dir;  // empty: out/experiments/NAME
   std::vector<std::string> overrides;
   bool quiet = false;
+  bool quick = false;  // robustness: a few trials only (the ctest's version)
+  int threads = 2;     // robustness: walks in parallel (the results do not depend on it)
 };
+
+// --- `lipwalk experiment robustness` -------------------------------------------------------
+
+struct RobustnessCase {
+  std::string name;
+  std::string group;  // "nominal", "mismatch" or "terrain"
+  std::string label;
+  std::function<void(sim::WalkScenario*)> apply;
+};
+
+std::vector<RobustnessCase> RobustnessCases() {
+  const std::string terrain_scene =
+      (fs::path(LIPWALK_DATA_DIR) / "models" / "scene_terrain.xml").string();
+  auto slope = [terrain_scene](double deg) {
+    return [terrain_scene, deg](sim::WalkScenario* s) {
+      s->model_path = terrain_scene;
+      s->terrain.kind = sim::TerrainKind::kSlope;
+      s->terrain.slope_deg = deg;
+    };
+  };
+  return {
+      {"nominal", "nominal", "flat floor, friction 1, exact sensors, no latency",
+       [](sim::WalkScenario*) {}},
+      {"payload", "mismatch", "torso payload +10 kg, torso CoM +3 cm forward (world only)",
+       [](sim::WalkScenario* s) {
+         s->mismatch.torso_payload_kg = 10.0;
+         s->mismatch.torso_com_offset_m = Eigen::Vector3d(0.03, 0.0, 0.0);
+       }},
+      {"friction-0.5", "mismatch", "ground friction 0.5",
+       [](sim::WalkScenario* s) { s->friction = 0.5; }},
+      {"sensor-noise", "mismatch",
+       "sensor noise: encoders 1e-3 rad, joint rates 1e-2 rad/s, IMU tilt 5e-3 rad, gyro "
+       "1e-2 rad/s (Gaussian, per tick)",
+       [](sim::WalkScenario* s) { s->noise = sim::SensorNoise{1e-3, 1e-2, 5e-3, 1e-2}; }},
+      {"latency-2ms", "mismatch", "actuation latency 2 ms",
+       [](sim::WalkScenario* s) { s->actuation_delay_ticks = 2; }},
+      {"latency-3ms", "mismatch", "actuation latency 3 ms",
+       [](sim::WalkScenario* s) { s->actuation_delay_ticks = 3; }},
+      {"slope-up-5", "terrain", "slope 5 deg up (from x = 1 m)", slope(5.0)},
+      {"slope-up-10", "terrain", "slope 10 deg up (from x = 1 m)", slope(10.0)},
+      {"slope-down-5", "terrain", "slope 5 deg down (from x = 1 m)", slope(-5.0)},
+      {"slope-down-10", "terrain", "slope 10 deg down (from x = 1 m)", slope(-10.0)},
+      {"rough-2cm", "terrain", "rough ground: 10 cm cells, heights uniform in [0, 2 cm] (seeded)",
+       [terrain_scene](sim::WalkScenario* s) {
+         s->model_path = terrain_scene;
+         s->terrain.kind = sim::TerrainKind::kRough;
+         s->terrain.bump_height_m = 0.02;
+         s->terrain.bump_cell_m = 0.1;
+       }},
+  };
+}
+
+config::WalkConfig LoadExperimentConfig(const fs::path& path,
+                                        const std::vector<std::string>& overrides) {
+  if (!fs::is_regular_file(path)) {
+    throw RunError("the experiment's configuration " + path.string() + " is missing");
+  }
+  config::WalkConfig walk_config = config::LoadWalkConfig(path.string());
+  for (const std::string& assignment : overrides) {
+    config::ApplyOverride(walk_config, assignment, "--set " + assignment);
+  }
+  return walk_config;
+}
+
+nlohmann::json SafetyJson(const sim::WalkSummary& s) {
+  return nlohmann::json::parse(sim::SummaryJson(s))["safety"];
+}
+
+int RunRobustness(const Experiment& experiment, const ExperimentOptions& options) {
+  const fs::path config_dir = fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments";
+  const config::WalkConfig push_config =
+      LoadExperimentConfig(config_dir / "robustness-push.yaml", options.overrides);
+  const config::WalkConfig case_config =
+      LoadExperimentConfig(config_dir / "robustness.yaml", options.overrides);
+  const fs::path out_dir = options.out_dir.empty()
+                               ? fs::path("out") / "experiments" / experiment.name
+                               : fs::path(options.out_dir);
+  std::error_code error;
+  fs::create_directories(out_dir, error);
+  if (error) {
+    throw InputError("--out: cannot create '" + out_dir.string() + "': " + error.message());
+  }
+  for (const char* name : {"experiment.json", "results.json", "report.md"}) {
+    fs::remove(out_dir / name, error);  // no old result beside a new run
+  }
+  const int threads = std::clamp(options.threads, 1, 2);
+
+  // Push recovery.
+  sim::PushSweep sweep;
+  if (options.quick) {
+    sweep.impulses_Ns = {5.0, 30.0};
+    sweep.trials = 2;
+  } else {
+    sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0};
+    sweep.trials = 20;
+  }
+  const sim::WalkScenario push_base = ToScenario(push_config);
+  const control::WalkingSettings push_settings = ToWalkingSettings(push_config);
+  std::mt19937_64 push_rng(push_base.seed);
+  const std::vector<sim::PushTrial> trials = sim::MakePushTrials(sweep, push_rng);
+  std::vector<sim::WalkJob> jobs;
+  for (const sim::PushTrial& trial : trials) {
+    jobs.push_back({sim::PushScenario(push_base, sweep, trial), push_settings});
+  }
+  // Mismatch and terrain, frontal regulator on and off.
+  const std::vector<RobustnessCase> cases = RobustnessCases();
+  struct CaseRun {
+    const RobustnessCase* spec;
+    bool regulator;
+  };
+  std::vector<CaseRun> case_runs;
+  for (const RobustnessCase& c : cases) {
+    for (bool regulator : {true, false}) {
+      config::WalkConfig walk_config = case_config;
+      config::ApplyOverride(walk_config,
+                            std::string("footstep.frontal.adapt=") + (regulator ? "true" : "false"),
+                            "experiment robustness");
+      if (options.quick) {
+        config::ApplyOverride(walk_config, "sim.duration_s=12", "experiment robustness --quick");
+      }
+      sim::WalkScenario scenario = ToScenario(walk_config);
+      c.apply(&scenario);
+      jobs.push_back({scenario, ToWalkingSettings(walk_config)});
+      case_runs.push_back({&c, regulator});
+    }
+  }
+  if (!options.quiet) {
+    std::cerr << "lipwalk: experiment robustness: " << trials.size() << " push trials and "
+              << case_runs.size() << " mismatch / terrain walks on " << threads << " thread(s)"
+              << (options.quick ? " (--quick)" : "") << "\n";
+  }
+  const std::vector<sim::WalkOutcome> outcomes = sim::RunWalks(jobs, threads, !options.quiet);
+
+  nlohmann::json manifest;
+  manifest["experiment"] = experiment.name;
+  manifest["description"] = experiment.description;
+  manifest["configs"] = {"configs/experiments/robustness-push.yaml",
+                         "configs/experiments/robustness.yaml"};
+  manifest["overrides"] = options.overrides;
+  manifest["quick"] = options.quick;
+  manifest["seed"] = push_base.seed;
+  manifest["threads"] = threads;
+  manifest["push"] = {{"vx_mps", push_base.command.back().vx_mps},
+                      {"duration_s", sweep.push_duration_s},
+                      {"settle_s", sweep.settle_s},
+                      {"phase_window_s", sweep.phase_window_s},
+                      {"survive_s", sweep.survive_s},
+                      {"trials_per_level", sweep.trials},
+                      {"directions", sweep.directions},
+                      {"impulses_Ns", sweep.impulses_Ns}};
+  manifest["push_trials"] = nlohmann::json::array();
+  for (std::size_t i = 0; i < trials.size(); ++i) {
+    const sim::WalkSummary& s = outcomes[i].summary;
+    manifest["push_trials"].push_back(
+        {{"direction", trials[i].direction},
+         {"impulse_Ns", trials[i].impulse_Ns},
+         {"index", trials[i].index},
+         {"push_time_s", trials[i].push_time_s},
+         {"push_phase", outcomes[i].push_phase},
+         {"push_stance", std::string(1, outcomes[i].push_stance)},
+         {"fell", s.fell},
+         {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},
+         {"duration_s", s.duration_s}});
+  }
+  manifest["cases"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < case_runs.size(); ++k) {
+    const sim::WalkSummary& s = outcomes[trials.size() + k].summary;
+    const sim::SegmentResult& segment = s.segments.back();
+    manifest["cases"].push_back(
+        {{"name", case_runs[k].spec->name},
+         {"group", case_runs[k].spec->group},
+         {"label", case_runs[k].spec->label},
+         {"frontal_regulator", case_runs[k].regulator},
+         {"fell", s.fell},
+         {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},
+         {"duration_s", s.duration_s},
+         {"cmd_vx_mps", segment.cmd_vx_mps},
+         {"window_s", {segment.window_start_s, segment.t_end_s}},
+         {"mean_vx_mps", segment.complete ? nlohmann::json(segment.mean_vx_mps) : nlohmann::json()},
+         {"mean_vy_mps", segment.complete ? nlohmann::json(segment.mean_vy_mps) : nlohmann::json()},
+         {"mean_lateral_error_after_10s", s.fell ? nlohmann::json() : nlohmann::json(s.mean_lateral_error)},
+         {"steps", s.steps},
+         {"safety", SafetyJson(s)}});
+  }
+  {
+    std::ofstream file(out_dir / "experiment.json.partial");
+    if (!file) throw RunError("cannot write " + (out_dir / "experiment.json").string());
+    file << manifest.dump(2) << "\n";
+  }
+  fs::rename(out_dir / "experiment.json.partial", out_dir / "experiment.json");
+  const int results_code = RunDataScript("experiment_results.py", {out_dir.string()});
+  if (results_code != 0) {
+    std::cerr << "lipwalk: experiment: computing the results failed (exit " << results_code
+              << ")\n";
+    return results_code;
+  }
+  if (!options.quiet) {
+    std::cerr << "lipwalk: wrote " << (out_dir / "results.json").string() << " and "
+              << (out_dir / "report.md").string() << "\n";
+  }
+  return 0;  // falls are results here, not failures
+}
 
 // One walk, written like `lipwalk walk --out run_dir`. Returns its summary.
 sim::WalkSummary RunOne(const fs::path& config_path, const RunSpec& run,
@@ -118,6 +334,8 @@ sim::WalkSummary RunOne(const fs::path& config_path, const RunSpec& run,
 
 int RunExperimentCommand(const ExperimentOptions& options) {
   const Experiment& experiment = FindExperiment(options.name);
+  if (experiment.name == "robustness") return RunRobustness(experiment, options);
+  if (options.quick) throw InputError("experiment: --quick is only for 'robustness'");
   const fs::path config_path =
       fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments" / (experiment.name + ".yaml");
   if (!fs::is_regular_file(config_path)) {
@@ -194,15 +412,22 @@ void RegisterExperimentCommand(CLI::App& app) {
   auto options = std::make_shared<ExperimentOptions>();
   CLI::App* command = app.add_subcommand(
       "experiment",
-      "Run one of the paper's experiments (" + ExperimentNames() +
+      "Run one of the experiments (" + ExperimentNames() +
           "): its walks, the plots of each, and DIR/results.json + DIR/report.md with the "
-          "paper's numbers beside ours. Exit 3 if a run fell (results are still written).");
+          "paper's numbers beside ours. Exit 3 if a run fell (results are still written; "
+          "not for robustness, where falls are the result).");
   command->add_option("NAME", options->name, "the experiment: " + ExperimentNames())
       ->required();
   command->add_option("--out", options->out_dir, "output folder (default out/experiments/NAME)");
   command->add_option("--set", options->overrides,
                       "override one configuration key in every run (repeatable)");
   command->add_flag("--quiet", options->quiet, "no progress lines");
+  command->add_flag("--quick", options->quick,
+                    "robustness only: a short version (2 trials at 2 levels, 12 s cases)");
+  command->add_option("--threads", options->threads,
+                      "robustness only: walks in parallel, 1 or 2 (default 2; the results do not "
+                      "depend on it)")
+      ->check(CLI::Range(1, 2));
   command->callback([options]() {
     const int code = RunExperimentCommand(*options);
     if (code != 0) throw CLI::RuntimeError(code);

@@ -43,17 +43,18 @@ int RunWalkCommand(const WalkOptions& options) {
     throw InputError("--out '" + options.out_dir + "': cannot create the folder: " +
                      error.message());
   }
-  {
-    std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
-    if (!effective) throw InputError("--out '" + options.out_dir + "': folder is not writable");
-    effective << "# The effective configuration of this run (defaults filled in).\n"
-              << config::ToYaml(walk_config);
-  }
   sim::RunOptions run_options;
   run_options.out_dir = options.out_dir;
   run_options.progress = !options.quiet;
   const sim::WalkSummary summary =
       sim::RunWalk(ToScenario(walk_config), ToWalkingSettings(walk_config), run_options);
+  // Written after the run, beside the summary: a run that failed leaves no outputs behind.
+  {
+    std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
+    if (!effective) throw RunError("--out '" + options.out_dir + "': folder is not writable");
+    effective << "# The effective configuration of this run (defaults filled in).\n"
+              << config::ToYaml(walk_config);
+  }
   std::cout << sim::SummaryJson(summary) << "\n";
   if (!options.quiet) {
     std::cerr << "lipwalk: wrote " << options.out_dir << "/{log.csv,summary.json,config.yaml}"

@@ -85,11 +85,25 @@ bool WalkingController::LoadMeasurement(const Measurement& m) {
 const TorqueCommand& WalkingController::Step(const Measurement& measurement,
                                              const WalkCommand& command) {
   if (!LoadMeasurement(measurement)) {
-    // A measurement we cannot trust: hold the last torques for this tick, count it. The caller's
-    // fault monitor decides when too many in a row mean damping mode.
+    // A measurement we cannot trust: hold the last torques for this tick, count it; too many in
+    // a row is a fault: damping mode (on the joint rates that are still finite).
     ++telemetry_.invalid_measurements;
+    ++telemetry_.consecutive_invalid_measurements;
+    if (telemetry_.consecutive_invalid_measurements >= kMaxConsecutiveInvalidMeasurements &&
+        telemetry_.mode != GaitMode::kDamping) {
+      telemetry_.mode = GaitMode::kDamping;
+      telemetry_.invalid_measurement_fault = true;
+    }
+    if (telemetry_.mode == GaitMode::kDamping) {
+      for (int a = 0; a < kActuatorCount; ++a) {
+        const double rate = measurement.joint_velocity_radps(a);
+        torque_.torque_Nm(a) =
+            std::isfinite(rate) ? -settings_.damping_mode_kd_Nms_per_rad * rate : 0.0;
+      }
+    }
     return torque_;
   }
+  telemetry_.consecutive_invalid_measurements = 0;
   if (telemetry_.mode == GaitMode::kDamping) {
     for (int a = 0; a < kActuatorCount; ++a) {
       torque_.torque_Nm(a) = -settings_.damping_mode_kd_Nms_per_rad * measured_qdot_(a);
@@ -151,7 +165,19 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
 
 void WalkingController::UpdateCommand(const WalkCommand& command) {
   const double walk_start_s = settings_.stand_s + settings_.step_in_place_s;
-  WalkCommand wanted = time_s_ >= walk_start_s && !stop_requested_ ? command : WalkCommand{};
+  // The envelope first (kMaxCommandVx_mps, kMaxCommandVy_mps): clamp and count.
+  telemetry_.command_requested = command;
+  WalkCommand bounded;
+  bounded.vx_mps = std::isfinite(command.vx_mps)
+                       ? std::clamp(command.vx_mps, -kMaxCommandVx_mps, kMaxCommandVx_mps)
+                       : 0.0;
+  bounded.vy_mps = std::isfinite(command.vy_mps)
+                       ? std::clamp(command.vy_mps, -kMaxCommandVy_mps, kMaxCommandVy_mps)
+                       : 0.0;
+  if (bounded.vx_mps != command.vx_mps || bounded.vy_mps != command.vy_mps) {
+    ++telemetry_.command_clamps;
+  }
+  WalkCommand wanted = time_s_ >= walk_start_s && !stop_requested_ ? bounded : WalkCommand{};
   const double max_change = settings_.command_acceleration_limit_mps2 * settings_.control_dt_s;
   WalkCommand& applied = telemetry_.command_applied;
   applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);

@@ -116,6 +116,19 @@ struct WalkCommand {
   double vy_mps = 0.0;
 };
 
+// The command envelope the controller is validated in (tests/sim, `lipwalk experiment
+// robustness`): |vx| <= 0.4 m/s, |vy| <= 0.2 m/s. A command outside it (or not finite: taken as
+// 0) is clamped to it before the rate limit, and every tick that needed the clamp is counted
+// (ControllerTelemetry::command_clamps); the walk runner prints one warning line per run.
+inline constexpr double kMaxCommandVx_mps = 0.4;
+inline constexpr double kMaxCommandVy_mps = 0.2;
+
+// A measurement with a NaN or Inf anywhere is not used: the controller holds the last torques
+// for that tick and counts it. After this many invalid measurements in a row (10 ms at 1 kHz)
+// it goes to damping mode for good (a broken sensor, not a glitch); in damping mode a joint
+// whose measured rate is not finite gets zero torque.
+inline constexpr int kMaxConsecutiveInvalidMeasurements = 10;
+
 enum class GaitMode { kStanding, kStepping, kDamping };
 
 // What the controller knows and decided this tick, for logs and tests.
@@ -149,6 +162,10 @@ struct ControllerTelemetry {
   int reference_clamps = 0;
   int late_touchdowns = 0;
   int invalid_measurements = 0;
+  int consecutive_invalid_measurements = 0;  // now; reaching kMax... means damping mode
+  bool invalid_measurement_fault = false;    // damping mode was entered for invalid measurements
+  int command_clamps = 0;                    // ticks whose command was outside the envelope
+  WalkCommand command_requested;             // the last command given to Step(), before clamping
 };
 
 class WalkingController {

@@ -323,50 +323,42 @@ void DenseQpSolver::UpdateRowValues(const DenseQpProblem& problem) {
 
 int DenseQpSolver::MostViolated(const DenseQpProblem& problem) const {
   // The score is the violation as a distance in x (residual over the row's norm), so that the
-  // scaling of a row does not decide the order in which constraints enter.
+  // scaling of a row does not decide the order in which constraints enter. An infinite side has
+  // a violation of -inf and never counts. Both sides of a bound or row are skipped when either
+  // is in the working set: the other then holds in exact arithmetic (lower < upper), and its
+  // residual is only the rounding of x, which would hand the dual method a contradiction that
+  // is not there when x is large against the constraint's scale.
   const double tolerance = options_.feasibility_tolerance;
   int most_violated = -1;
   double worst_score = 0.0;
-  // A side whose opposite side is in the working set holds in exact arithmetic (lower < upper),
-  // and its residual is then only the rounding of x: skipping it spares the dual method a
-  // contradiction that is not there when x is large against the constraint's scale.
-  const auto consider = [&](int code, double residual, double norm, double rhs) {
-    const int opposite = code % 2 == num_equalities_ % 2 ? code + 1 : code - 1;
-    if (in_working_set_[code] || in_working_set_[opposite] ||
-        !(-residual > tolerance * (norm + std::abs(rhs)))) {
-      return;
-    }
-    const double score = -residual / norm;
-    if (score > worst_score) {
-      worst_score = score;
-      most_violated = code;
+  const auto consider = [&](int code, double violation, double side, double norm) {
+    if (violation > tolerance * (norm + std::abs(side))) {
+      const double score = violation / norm;
+      if (score > worst_score) {
+        worst_score = score;
+        most_violated = code;
+      }
     }
   };
   for (int i = 0; i < num_variables_; ++i) {
     const double lower = problem.lower(i);
     const double upper = problem.upper(i);
-    if (lower == upper) {
-      continue;  // an equality, in the working set or checked for consistency
+    const int code = BoundCode(i, false);
+    if (lower == upper || in_working_set_[code] || in_working_set_[code + 1]) {
+      continue;  // equal sides: an equality, in the working set or checked for consistency
     }
-    if (lower > -kInfinity) {
-      consider(BoundCode(i, false), x_(i) - lower, 1.0, lower);
-    }
-    if (upper < kInfinity) {
-      consider(BoundCode(i, true), upper - x_(i), 1.0, upper);
-    }
+    consider(code, lower - x_(i), lower, 1.0);
+    consider(code + 1, x_(i) - upper, upper, 1.0);
   }
   for (int j = 0; j < num_inequalities_; ++j) {
     const double lower = problem.ineq_lower(j);
     const double upper = problem.ineq_upper(j);
-    if (lower == upper) {
+    const int code = RowCode(j, false);
+    if (lower == upper || in_working_set_[code] || in_working_set_[code + 1]) {
       continue;
     }
-    if (lower > -kInfinity) {
-      consider(RowCode(j, false), row_values_(j) - lower, row_norms_(j), lower);
-    }
-    if (upper < kInfinity) {
-      consider(RowCode(j, true), upper - row_values_(j), row_norms_(j), upper);
-    }
+    consider(code, lower - row_values_(j), lower, row_norms_(j));
+    consider(code + 1, row_values_(j) - upper, upper, row_norms_(j));
   }
   return most_violated;
 }
@@ -415,6 +407,9 @@ void DenseQpSolver::ExportMultipliers() {
 }
 
 double DenseQpSolver::Objective(const DenseQpProblem& problem) {
+  if (num_variables_ == 0) {
+    return 0.0;  // Eigen's symmetric product reads the first entry even of an empty matrix
+  }
   permuted_normal_.noalias() = problem.hessian.selfadjointView<Eigen::Lower>() * x_;
   return 0.5 * x_.dot(permuted_normal_) + problem.gradient.dot(x_);
 }
@@ -560,13 +555,17 @@ QpResult DenseQpSolver::Solve(const DenseQpProblem& problem, QpStart start) {
     }
   }
 
+  const int iterations_before_search = iterations;
   for (;;) {
     UpdateRowValues(problem);
     const int violated = MostViolated(problem);
     if (violated < 0) {
       // Recompute x and the multipliers from the final factorization rather than keep the
-      // accumulated steps: the working constraints then hold to rounding.
-      SolveWorkingSubproblem(problem);
+      // accumulated steps (unless there were none): the working constraints then hold to
+      // rounding.
+      if (iterations > iterations_before_search) {
+        SolveWorkingSubproblem(problem);
+      }
       for (int k = 0; k < factorization_.size(); ++k) {
         if (!working_is_equality_[k]) {
           working_multipliers_(k) = std::max(working_multipliers_(k), 0.0);

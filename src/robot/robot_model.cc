@@ -1,6 +1,7 @@
 #include "robot/robot_model.h"
 
 #include <cmath>
+#include <filesystem>
 #include <sstream>
 
 #include "common/error.h"
@@ -46,10 +47,18 @@ std::string RobotModel::DefaultScenePath() {
 }
 
 RobotModel RobotModel::Load(const std::string& path) {
+  if (!std::filesystem::is_regular_file(path)) {
+    throw InputError("model file '" + path + "' does not exist (or is not a file)");
+  }
   char error[1024] = "";
   mjModel* raw = mj_loadXML(path.c_str(), nullptr, error, sizeof(error));
   if (raw == nullptr) {
-    throw InputError("model file '" + path + "' could not be loaded: " + error);
+    // MuJoCo's message spans lines; the user gets one.
+    std::string message(error);
+    for (char& c : message) {
+      if (c == '\n' || c == '\r') c = ' ';
+    }
+    throw InputError("model file '" + path + "' could not be loaded: " + message);
   }
   RobotModel robot;
   robot.model_.reset(raw);

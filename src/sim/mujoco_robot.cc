@@ -1,5 +1,6 @@
 #include "sim/mujoco_robot.h"
 
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "common/error.h"
@@ -51,11 +52,53 @@ const control::Measurement& MujocoRobot::Read() {
     }
   }
   (void)m;
+  if (noisy_) {
+    for (int a = 0; a < control::kActuatorCount; ++a) {
+      out.joint_position_rad(a) += noise_.encoder_rad * normal_(noise_rng_);
+      out.joint_velocity_radps(a) += noise_.encoder_velocity_radps * normal_(noise_rng_);
+    }
+    // Tilt error: a small rotation about a horizontal axis of the world, applied to the
+    // orientation (roll / pitch error; the heading is left exact).
+    const double ex = noise_.imu_tilt_rad * normal_(noise_rng_);
+    const double ey = noise_.imu_tilt_rad * normal_(noise_rng_);
+    const Eigen::Vector3d tilt(ex, ey, 0.0);
+    if (tilt.norm() > 0.0) {
+      out.imu_orientation_W =
+          Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())) *
+          out.imu_orientation_W;
+    }
+    for (int i = 0; i < 3; ++i) {
+      out.imu_angular_velocity_B(i) += noise_.gyro_radps * normal_(noise_rng_);
+    }
+  }
   return out;
 }
 
+void MujocoRobot::SetNoise(const Noise& noise, std::uint64_t seed) {
+  noise_ = noise;
+  noisy_ = noise.encoder_rad > 0.0 || noise.encoder_velocity_radps > 0.0 ||
+           noise.imu_tilt_rad > 0.0 || noise.gyro_radps > 0.0;
+  noise_rng_.seed(seed);
+  normal_.reset();
+}
+
+void MujocoRobot::SetActuationDelay(int ticks) {
+  if (ticks < 0) throw InputError("actuation delay: " + std::to_string(ticks) + " ticks < 0");
+  delay_ticks_ = ticks;
+  delay_line_.assign(static_cast<std::size_t>(ticks) + 1, control::JointVector::Zero());
+  delay_head_ = 0;
+}
+
 void MujocoRobot::Write(const control::TorqueCommand& command) {
-  Eigen::Map<Eigen::VectorXd>(data_.mj().ctrl, model_->nu()) = command.torque_Nm;
+  Eigen::Map<Eigen::VectorXd> ctrl(data_.mj().ctrl, model_->nu());
+  if (delay_ticks_ == 0) {
+    ctrl = command.torque_Nm;
+    return;
+  }
+  // The slot written now is read delay_ticks_ writes later (the oldest slot of the ring).
+  delay_line_[delay_head_] = command.torque_Nm;
+  delay_head_ = (delay_head_ + 1) % delay_line_.size();
+  ctrl = delay_line_[delay_head_];
 }
 
 void MujocoRobot::SetTorsoForce(const Eigen::Vector3d& force_W) {

@@ -4,6 +4,9 @@
 // that it sees the kinematics of the state it acts on. No global callbacks.
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <random>
+#include <vector>
 
 #include "control/robot_io.h"
 #include "robot/robot_model.h"
@@ -13,6 +16,20 @@ namespace lipwalk::sim {
 class MujocoRobot final : public control::RobotInterface {
  public:
   explicit MujocoRobot(const robot::RobotModel& model);
+
+  // Gaussian white noise on the measurement (standard deviations; all 0: exact), drawn from a
+  // std::mt19937_64 seeded with `seed` (same seed, same noise). See sim::SensorNoise.
+  struct Noise {
+    double encoder_rad = 0.0;
+    double encoder_velocity_radps = 0.0;
+    double imu_tilt_rad = 0.0;
+    double gyro_radps = 0.0;
+  };
+  void SetNoise(const Noise& noise, std::uint64_t seed);
+  // Actuation latency: the torques written at tick k reach the motors (mjData::ctrl) at tick
+  // k + ticks; the first `ticks` ticks apply zero torque. 0: immediate (the default).
+  void SetActuationDelay(int ticks);
+  int actuation_delay_ticks() const { return delay_ticks_; }
 
   const control::Measurement& Read() override;
   void Write(const control::TorqueCommand& command) override;
@@ -36,6 +53,13 @@ class MujocoRobot final : public control::RobotInterface {
   robot::RobotData data_;
   control::Measurement measurement_;
   int substeps_;
+  Noise noise_;
+  bool noisy_ = false;
+  std::mt19937_64 noise_rng_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  int delay_ticks_ = 0;
+  std::vector<control::JointVector> delay_line_;  // ring buffer of delay_ticks_ + 1 commands
+  std::size_t delay_head_ = 0;
 };
 
 }  // namespace lipwalk::sim

@@ -9,6 +9,8 @@
 #include <fstream>
 #include <iomanip>
 #include <iostream>
+#include <limits>
+#include <mutex>
 #include <random>
 
 #include "common/error.h"
@@ -42,12 +44,112 @@ Eigen::Vector3d DisturbanceForce(const std::vector<Disturbance>& pushes, double 
 const char* kLegJointColumns[] = {"hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch",
                                   "ankle_roll"};
 
+// MuJoCo's XML parser is not documented as thread-safe: models are loaded one at a time, so that
+// walks may run on several threads (each with its own models and data).
+std::mutex& ModelLoadMutex() {
+  static std::mutex mutex;
+  return mutex;
+}
+
+// The fault injection: one field per tick is made NaN or +-Inf, cycling through the fields.
+void CorruptMeasurement(long fault_tick, control::Measurement* m) {
+  const double bad[] = {std::numeric_limits<double>::quiet_NaN(),
+                        std::numeric_limits<double>::infinity(),
+                        -std::numeric_limits<double>::infinity()};
+  const double value = bad[fault_tick % 3];
+  const int joint = static_cast<int>(fault_tick % control::kActuatorCount);
+  switch (fault_tick % 5) {
+    case 0: m->joint_position_rad(joint) = value; break;
+    case 1: m->joint_velocity_radps(joint) = value; break;
+    case 2: m->imu_orientation_W.coeffs()(static_cast<int>(fault_tick % 4)) = value; break;
+    case 3: m->imu_angular_velocity_B(static_cast<int>(fault_tick % 3)) = value; break;
+    default: m->base_position_W(static_cast<int>(fault_tick % 3)) = value; break;
+  }
+}
+
 struct Sample {
   double t_s;
   Eigen::Vector2d base_xy;
 };
 
 }  // namespace
+
+void ApplyWorld(const WalkScenario& scenario, robot::RobotModel* world) {
+  mjModel& m = world->mutable_mj();
+  const int terrain_geom = mj_name2id(&m, mjOBJ_GEOM, "terrain");
+  std::vector<int> ground{world->floor_geom(), world->foot_geom(robot::Side::kLeft),
+                          world->foot_geom(robot::Side::kRight)};
+  if (terrain_geom >= 0) ground.push_back(terrain_geom);
+  for (int geom : ground) m.geom_friction[3 * geom] = scenario.friction;
+
+  const WorldMismatch& mismatch = scenario.mismatch;
+  if (mismatch.torso_payload_kg != 0.0 || !mismatch.torso_com_offset_m.isZero()) {
+    const int torso = world->torso_body();
+    const double mass = m.body_mass[torso];
+    const double new_mass = mass + mismatch.torso_payload_kg;
+    if (!(new_mass > 0.0)) {
+      throw InputError("payload " + std::to_string(mismatch.torso_payload_kg) +
+                       " kg leaves the torso without mass");
+    }
+    m.body_mass[torso] = new_mass;
+    for (int i = 0; i < 3; ++i) {
+      m.body_inertia[3 * torso + i] *= new_mass / mass;
+      m.body_ipos[3 * torso + i] += mismatch.torso_com_offset_m(i);
+    }
+    // Subtree masses and the other constants derived from the masses.
+    robot::RobotData scratch(*world);
+    mj_setConst(&m, &scratch.mj());
+  }
+
+  const Terrain& terrain = scenario.terrain;
+  if (terrain.kind == TerrainKind::kFlat && terrain_geom < 0) return;  // the scene's floor
+  if (terrain_geom < 0 || m.geom_type[terrain_geom] != mjGEOM_HFIELD) {
+    throw InputError("model file '" + world->path() +
+                     "': sloped or rough terrain needs a height field geom named 'terrain' "
+                     "(use models/scene_terrain.xml)");
+  }
+  const int field = m.geom_dataid[terrain_geom];
+  const int rows = m.hfield_nrow[field];
+  const int cols = m.hfield_ncol[field];
+  const double rx = m.hfield_size[4 * field + 0];
+  const double ry = m.hfield_size[4 * field + 1];
+  const double elevation = m.hfield_size[4 * field + 2];
+  const double x0 = m.geom_pos[3 * terrain_geom + 0];
+  const double y0 = m.geom_pos[3 * terrain_geom + 1];
+  const double z0 = m.geom_pos[3 * terrain_geom + 2];
+  std::mt19937_64 rng(scenario.seed);
+  std::uniform_real_distribution<double> bump(0.0, terrain.bump_height_m);
+  // Rough: one height per square cell, drawn row by row in a fixed order (seeded).
+  const double cell = std::max(terrain.bump_cell_m, 1e-3);
+  const int cells_x = static_cast<int>(std::ceil(2.0 * rx / cell)) + 1;
+  const int cells_y = static_cast<int>(std::ceil(2.0 * ry / cell)) + 1;
+  std::vector<double> cell_height;
+  if (terrain.kind == TerrainKind::kRough) {
+    cell_height.resize(static_cast<std::size_t>(cells_x) * cells_y);
+    for (double& h : cell_height) h = bump(rng);
+  }
+  const double slope = std::tan(terrain.slope_deg * M_PI / 180.0);
+  float* data = m.hfield_data + m.hfield_adr[field];
+  for (int r = 0; r < rows; ++r) {
+    const double y = y0 + ry * (2.0 * r / (rows - 1) - 1.0);
+    for (int c = 0; c < cols; ++c) {
+      const double x = x0 + rx * (2.0 * c / (cols - 1) - 1.0);
+      double height = 0.0;
+      if (x >= terrain.start_x_m) {
+        if (terrain.kind == TerrainKind::kSlope) {
+          height = (x - terrain.start_x_m) * slope;
+        } else {
+          const int cx = std::clamp(static_cast<int>((x - (x0 - rx)) / cell), 0, cells_x - 1);
+          const int cy = std::clamp(static_cast<int>((y - (y0 - ry)) / cell), 0, cells_y - 1);
+          height = cell_height[static_cast<std::size_t>(cy) * cells_x + cx];
+        }
+      }
+      // World height z0 + data * elevation; beyond the field's range the ground stays level.
+      const double normalized = std::clamp((height - z0) / elevation, 0.0, 1.0);
+      data[r * cols + c] = static_cast<float>(normalized);
+    }
+  }
+}
 
 bool TorsoFallen(const mjData& d) {
   const Eigen::Quaterniond orientation(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
@@ -61,16 +163,17 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
       scenario.model_path.empty() ? robot::RobotModel::DefaultScenePath() : scenario.model_path;
   // The simulated world and the controller's model are separate: experiments may change one
   // (friction, payload) without the controller knowing.
+  std::unique_lock<std::mutex> load_lock(ModelLoadMutex());
   robot::RobotModel world = robot::RobotModel::Load(model_path);
   const robot::RobotModel controller_model = robot::RobotModel::Load(model_path);
-  {
-    mjModel& m = world.mutable_mj();
-    for (int geom : {world.floor_geom(), world.foot_geom(robot::Side::kLeft),
-                     world.foot_geom(robot::Side::kRight)}) {
-      m.geom_friction[3 * geom] = scenario.friction;
-    }
-  }
+  load_lock.unlock();
+  ApplyWorld(scenario, &world);
   MujocoRobot robot(world);
+  robot.SetNoise(MujocoRobot::Noise{scenario.noise.encoder_rad,
+                                    scenario.noise.encoder_velocity_radps,
+                                    scenario.noise.imu_tilt_rad, scenario.noise.gyro_radps},
+                 scenario.seed);
+  robot.SetActuationDelay(scenario.actuation_delay_ticks);
   std::mt19937_64 rng(scenario.regulator_seed);
   control::WalkingController controller(controller_model, settings, rng);
 
@@ -112,12 +215,22 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
   const Clock::time_point wall_start = Clock::now();
   double next_progress_s = 10.0;
   double damping_until_s = -1.0;
+  bool warned_command = false;
+  int fault_ticks_done = 0;
+  control::Measurement corrupted;
   summary.start_xy_m = Eigen::Map<const Eigen::Vector2d>(robot.data().mj().qpos);
 
   for (long tick = 0; tick < total_ticks; ++tick) {
     robot.BeginTick();
-    const control::Measurement& measurement = robot.Read();
-    const double t_s = measurement.time_s;
+    const control::Measurement* read = &robot.Read();
+    if (scenario.fault.ticks > 0 && read->time_s >= scenario.fault.t_s - 1e-9 &&
+        fault_ticks_done < scenario.fault.ticks) {
+      corrupted = *read;
+      CorruptMeasurement(fault_ticks_done++, &corrupted);
+      read = &corrupted;
+    }
+    const control::Measurement& measurement = *read;
+    const double t_s = robot.time_s();
     const CommandSegment& segment = ActiveSegment(scenario.command, t_s);
     const Eigen::Vector3d push = DisturbanceForce(scenario.disturbances, t_s);
     if (scenario.stop_at_end_s > 0.0 && t_s >= scenario.duration_s - scenario.stop_at_end_s) {
@@ -128,11 +241,24 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     const Clock::time_point control_start = Clock::now();
     const control::TorqueCommand& torque =
         controller.Step(measurement, control::WalkCommand{segment.vx_mps, segment.vy_mps});
-    controller_seconds += std::chrono::duration<double>(Clock::now() - control_start).count();
+    const double tick_s = std::chrono::duration<double>(Clock::now() - control_start).count();
+    controller_seconds += tick_s;
+    summary.max_tick_s = std::max(summary.max_tick_s, tick_s);
+    if (tick_s > robot.control_dt_s()) ++summary.tick_overruns;
     robot.Write(torque);
     robot.FinishTick();
 
     const control::ControllerTelemetry& telemetry = controller.telemetry();
+    if (telemetry.command_clamps > 0 && !warned_command) {
+      warned_command = true;
+      std::cerr << "lipwalk: warning: t = " << t_s << " s: command vx "
+                << telemetry.command_requested.vx_mps << " m/s, vy "
+                << telemetry.command_requested.vy_mps
+                << " m/s is outside the controller's envelope |vx| <= "
+                << control::kMaxCommandVx_mps << ", |vy| <= " << control::kMaxCommandVy_mps
+                << " m/s: clamped to it (every such tick is counted in summary.json "
+                   "safety.command_clamps)\n";
+    }
     if (telemetry.steps != last_steps) {
       last_steps = telemetry.steps;
       if (t_s >= 10.0) {
@@ -154,6 +280,16 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
       controller.EnterDampingMode();
       damping_until_s = d.time + kDampingAfterFall_s;
       if (options.progress) std::cerr << "lipwalk: fell at t = " << d.time << " s\n";
+    }
+    if (!summary.fell && !summary.fault_stop && telemetry.invalid_measurement_fault) {
+      summary.fault_stop = true;
+      summary.fault_time_s = d.time;
+      damping_until_s = d.time + kDampingAfterFall_s;
+      if (options.progress) {
+        std::cerr << "lipwalk: " << control::kMaxConsecutiveInvalidMeasurements
+                  << " invalid measurements in a row at t = " << d.time
+                  << " s: damping mode, stopping\n";
+      }
     }
 
     if (log.is_open() && tick % log_every == 0) {
@@ -199,7 +335,7 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
                 << d.time / std::max(wall, 1e-9) << "x real time\n"
                 << std::defaultfloat;
     }
-    if (summary.fell && d.time >= damping_until_s) break;
+    if ((summary.fell || summary.fault_stop) && d.time >= damping_until_s) break;
   }
 
   const mjData& d = robot.data().mj();
@@ -270,6 +406,9 @@ std::string SummaryJson(const WalkSummary& summary) {
   json["realtime_factor"] = summary.realtime_factor;
   json["controller_share"] = summary.controller_share;
   json["wall_time_s"] = summary.wall_time_s;
+  json["fault_stop"] = summary.fault_stop;
+  json["fault_time_s"] =
+      summary.fault_stop ? nlohmann::json(summary.fault_time_s) : nlohmann::json();
   nlohmann::json segments = nlohmann::json::array();
   for (const SegmentResult& s : summary.segments) {
     segments.push_back({{"t_start_s", s.t_start_s},
@@ -290,7 +429,12 @@ std::string SummaryJson(const WalkSummary& summary) {
                     {"footstep_clamps", c.footstep_clamps},
                     {"reference_clamps", c.reference_clamps},
                     {"late_touchdowns", c.late_touchdowns},
-                    {"invalid_measurements", c.invalid_measurements}};
+                    {"invalid_measurements", c.invalid_measurements},
+                    {"invalid_measurements_limit", control::kMaxConsecutiveInvalidMeasurements},
+                    {"invalid_measurement_fault", c.invalid_measurement_fault},
+                    {"command_clamps", c.command_clamps},
+                    {"tick_overruns", summary.tick_overruns},
+                    {"max_tick_ms", 1e3 * summary.max_tick_s}};
   return json.dump(2);
 }
 

@@ -13,6 +13,7 @@
 #include <mujoco/mujoco.h>
 
 #include "control/walking_controller.h"
+#include "robot/robot_model.h"
 
 namespace lipwalk::sim {
 
@@ -29,9 +30,52 @@ struct Disturbance {
   double duration_s = 0.1;
 };
 
+// What the simulated world has that the controller's model does not (the controller's model is
+// always the unmodified scene). All zero: the world is the model.
+struct WorldMismatch {
+  // A payload rigidly fixed to the torso: its mass is added to the torso body, whose inertia is
+  // scaled with the mass (a payload spread like the torso), and the torso's centre of mass moves
+  // by `torso_com_offset_m` (torso frame, +x forward) after the payload is added.
+  double torso_payload_kg = 0.0;
+  Eigen::Vector3d torso_com_offset_m = Eigen::Vector3d::Zero();
+};
+
+// Gaussian white noise on what the controller measures, drawn every tick from a
+// std::mt19937_64 seeded with WalkScenario::seed (same seed, same noise). Standard deviations.
+struct SensorNoise {
+  double encoder_rad = 0.0;             // joint positions
+  double encoder_velocity_radps = 0.0;  // joint velocities
+  double imu_tilt_rad = 0.0;            // roll and pitch of the IMU orientation (a small rotation)
+  double gyro_radps = 0.0;              // IMU angular rate, each axis
+  bool any() const {
+    return encoder_rad > 0.0 || encoder_velocity_radps > 0.0 || imu_tilt_rad > 0.0 ||
+           gyro_radps > 0.0;
+  }
+};
+
+// The ground. kFlat: the scene as loaded. The others need models/scene_terrain.xml (a height
+// field named "terrain", filled in code): flat for x < start_x_m, then a slope (uphill > 0)
+// or seeded random bumps (square cells of bump_cell_m, heights uniform in [0, bump_height_m]).
+enum class TerrainKind { kFlat, kSlope, kRough };
+struct Terrain {
+  TerrainKind kind = TerrainKind::kFlat;
+  double slope_deg = 0.0;       // kSlope: + uphill along +x, - downhill
+  double bump_height_m = 0.02;  // kRough
+  double bump_cell_m = 0.1;     // kRough
+  double start_x_m = 1.0;       // where the flat start area ends
+};
+
+// Invalid measurements injected by the runner (a broken sensor or bus): from t_s on, for `ticks`
+// control ticks, one measurement field per tick is NaN or +-Inf (cycling through the encoders,
+// joint rates, IMU orientation, gyro and base estimate). ticks 0: none.
+struct MeasurementFault {
+  double t_s = 0.0;
+  int ticks = 0;
+};
+
 struct WalkScenario {
   double duration_s = 60.0;
-  std::uint64_t seed = 1;            // the simulation's own draws (none yet: noise comes later)
+  std::uint64_t seed = 1;            // the simulation's own draws (sensor noise, rough terrain)
   std::uint64_t regulator_seed = 7;  // the regulators' fixed input weights
   std::string model_path;  // empty: the shipped scene
   double log_rate_hz = 100.0;
@@ -39,6 +83,11 @@ struct WalkScenario {
   double stop_at_end_s = 0.0;  // the last seconds: stop walking, step in place (0: walk on)
   std::vector<CommandSegment> command{CommandSegment{}};  // sorted by t_s
   std::vector<Disturbance> disturbances;
+  WorldMismatch mismatch;
+  SensorNoise noise;
+  int actuation_delay_ticks = 0;  // torques reach the motors this many 1 ms ticks late
+  Terrain terrain;
+  MeasurementFault fault;
 };
 
 struct SegmentResult {
@@ -70,6 +119,15 @@ struct WalkSummary {
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;
   double controller_share = 0.0;
+  // Control ticks whose controller Step() took longer than the 1 ms period (wall clock,
+  // std::chrono::steady_clock). In simulation the physics waits, so an overrun changes nothing
+  // but is counted; on hardware the motors would keep the previous torques for that tick.
+  int tick_overruns = 0;
+  double max_tick_s = 0.0;
+  // The controller went to damping mode for a fault (kMaxConsecutiveInvalidMeasurements invalid
+  // measurements in a row), not a fall; the run stops 0.5 s later like after a fall.
+  bool fault_stop = false;
+  double fault_time_s = -1.0;
   control::ControllerTelemetry counters;  // the safety counters at the end
 };
 
@@ -80,6 +138,11 @@ struct RunOptions {
   // telemetry, e.g. to render a video. Empty: not called (no cost).
   std::function<void(const mjData&, const control::ControllerTelemetry&)> on_tick;
 };
+
+// Applies scenario.mismatch and scenario.terrain (with scenario.seed for rough ground) and the
+// friction to a loaded world model. Throws InputError if the terrain needs a height field the
+// model lacks. RunWalk calls it on the world model only.
+void ApplyWorld(const WalkScenario& scenario, robot::RobotModel* world);
 
 // The fall criterion of the runner: torso below 0.55 m or tilted more than 50 deg.
 bool TorsoFallen(const mjData& d);

@@ -13,6 +13,7 @@
 #include <sstream>
 #include <string>
 
+#include "../common/run_command.h"
 #include "lip/footstep_controller.h"
 #include "lip/lip_model.h"
 
@@ -21,31 +22,8 @@ namespace {
 
 using nlohmann::json;
 
-struct Outcome {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-Outcome RunLipwalk(const std::string& args) {
-  char err_path[] = "/tmp/lipwalk_cli_lip_test_XXXXXX";
-  const int fd = mkstemp(err_path);
-  if (fd < 0) throw std::runtime_error("mkstemp failed");
-  close(fd);
-  const std::string command = std::string(LIPWALK_BINARY) + " " + args + " 2>" + err_path;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
-  std::string out;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, read);
-  const int status = pclose(pipe);
-  std::ifstream err_file(err_path);
-  std::stringstream err;
-  err << err_file.rdbuf();
-  std::remove(err_path);
-  return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
-}
+using Outcome = lipwalk::testing::CommandOutcome;
+using lipwalk::testing::RunLipwalk;
 
 json ParseOk(const std::string& args) {
   const Outcome run = RunLipwalk(args);

@@ -2,6 +2,7 @@
 // for a missing folder or an unknown experiment, and the plots + report.md of a short real walk
 // (skipped, with a message, when /usr/bin/python3 has no matplotlib).
 
+#include "../common/run_command.h"
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -18,33 +19,8 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-Outcome Run(const std::string& command_line) {
-  char err_path[] = "/tmp/lipwalk_cli_report_test_XXXXXX";
-  const int fd = mkstemp(err_path);
-  if (fd < 0) throw std::runtime_error("mkstemp failed");
-  close(fd);
-  const std::string command = command_line + " 2>" + err_path;
-  FILE* pipe = popen(command.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed: " + command);
-  std::string out;
-  char buffer[4096];
-  std::size_t read = 0;
-  while ((read = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, read);
-  const int status = pclose(pipe);
-  std::ifstream err_file(err_path);
-  std::stringstream err;
-  err << err_file.rdbuf();
-  std::remove(err_path);
-  return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
-}
-
-Outcome RunLipwalk(const std::string& args) { return Run(std::string(LIPWALK_BINARY) + " " + args); }
+using Outcome = lipwalk::testing::CommandOutcome;
+using lipwalk::testing::RunLipwalk;
 
 fs::path TempDir(const std::string& stem) {
   char path[256];
@@ -54,7 +30,7 @@ fs::path TempDir(const std::string& stem) {
 }
 
 bool PlottingAvailable() {
-  return Run("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null").exit_code == 0;
+  return lipwalk::testing::RunCommand("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null").exit_code == 0;
 }
 
 TEST(ReportCommand, MissingFolderFailsWithAClearMessage) {

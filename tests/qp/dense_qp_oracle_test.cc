@@ -25,17 +25,16 @@ using testing::UniformInt;
 // Tolerances, and why:
 //   - KKT residuals (scaled as in qp_testing.h): our solution comes from a backward-stable
 //     factorization of the final working set, so they sit at rounding level times the
-//     conditioning (cond H <= 1e4 here); 1e-8 leaves a wide margin and still fails any wrong
-//     working set, whose residuals are O(1).
-//   - Objective: ALGLIB's IPM stops at relative primal/dual infeasibility and gap 1e-11; its
-//     objective is then within about that of the optimum, ours within rounding. 1e-7 relative
-//     is loose against both and tight against a wrong answer (a wrong active set moves the
-//     objective by O(1) in these problems).
-//   - Solution: strict convexity bounds |x - x*|^2 <= 2 (f(x) - f*) / lambda_min(H); with
-//     lambda_min >= 1e-2 and the IPM's gap, 1e-5 is a safe bound on the difference.
+//     conditioning (cond H <= 1e4 here, 1e8 in the second test); 1e-8 leaves a wide margin and
+//     still fails any wrong working set, whose residuals are O(1).
+//   - Objective and solution: ALGLIB's IPM stops at relative primal and dual infeasibility and
+//     complementarity gap 1e-11, and converges superlinearly at the end, so its answer is
+//     accurate to about that times the conditioning; ours is exact to rounding. The worst
+//     differences measured over these problems are about 1e-10 on both: 1e-8 (objective,
+//     relative) and 1e-6 (solution, relative to its size) keep two and four orders of margin.
 constexpr double kKktTolerance = 1e-8;
-constexpr double kObjectiveTolerance = 1e-7;
-constexpr double kSolutionTolerance = 1e-5;
+constexpr double kObjectiveTolerance = 1e-8;
+constexpr double kSolutionTolerance = 1e-6;
 
 struct Statistics {
   int solved = 0;

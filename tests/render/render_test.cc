@@ -6,6 +6,7 @@
 // With DISPLAY unset the suite starts its own Xvfb (on a free display number, -displayfd) and
 // stops it at the end; without Xvfb or ffmpeg installed the tests that need them are skipped.
 
+#include "../common/run_command.h"
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
@@ -30,34 +31,13 @@ namespace {
 
 namespace fs = std::filesystem;
 
-struct Outcome {
-  int exit_code;
-  std::string out;
-  std::string err;
-};
-
-// Runs a shell command; stdout captured, stderr captured through a file.
-Outcome Shell(const std::string& command) {
-  char err_path[] = "/tmp/lipwalk_render_test_XXXXXX";
-  const int fd = mkstemp(err_path);
-  if (fd < 0) throw std::runtime_error("mkstemp failed");
-  close(fd);
-  const std::string full = command + " 2>" + err_path;
-  FILE* pipe = popen(full.c_str(), "r");
-  if (pipe == nullptr) throw std::runtime_error("popen failed: " + full);
-  std::string out;
-  char buffer[65536];
-  std::size_t read = 0;
-  while ((read = fread(buffer, 1, sizeof(buffer), pipe)) > 0) out.append(buffer, read);
-  const int status = pclose(pipe);
-  std::ifstream err_file(err_path);
-  std::stringstream err;
-  err << err_file.rdbuf();
-  std::remove(err_path);
-  return Outcome{WIFEXITED(status) ? WEXITSTATUS(status) : -1, out, err.str()};
+using Outcome = lipwalk::testing::CommandOutcome;
+inline Outcome Shell(const std::string& command) {
+  return lipwalk::testing::RunCommand(command);
 }
-
-Outcome Lipwalk(const std::string& args) { return Shell(std::string(LIPWALK_BINARY) + " " + args); }
+inline Outcome Lipwalk(const std::string& args) {
+  return lipwalk::testing::RunLipwalk(args);
+}
 
 class TempDir {
  public:

@@ -1,0 +1,37 @@
+<!-- The world for terrain experiments: the Digit-like robot on a height field whose heights are
+     filled in code (sim::ApplyWorld, from WalkScenario::terrain: a slope or seeded bumps after a
+     flat start area; TerrainKind::kFlat fills it level at z = 0).
+     The field spans x in [-2, 12] m, y in [-2, 2] m on a 2 cm grid, heights in [-1.5, 1.5] m
+     (normalized data 0.5 is z = 0). The plane "floor" lies below it (the runner needs a floor
+     geom; it only catches a robot that leaves the field). -->
+<mujoco model="digit_like_terrain">
+  <include file="digit_like.xml"/>
+
+  <visual>
+    <headlight ambient="0.4 0.4 0.4" diffuse="0.6 0.6 0.6" specular="0.1 0.1 0.1"/>
+    <global offwidth="1280" offheight="720"/>
+  </visual>
+
+  <asset>
+    <texture name="grid" type="2d" builtin="checker" width="512" height="512"
+             rgb1="0.82 0.84 0.86" rgb2="0.70 0.72 0.75"/>
+    <material name="grid" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.05"/>
+    <hfield name="terrain" nrow="201" ncol="701" size="7 2 3 0.1"/>
+  </asset>
+
+  <worldbody>
+    <light pos="0 0 4" dir="0 0 -1" directional="true"/>
+    <geom name="terrain" type="hfield" hfield="terrain" pos="5 0 -1.5" material="grid"
+          contype="1" conaffinity="2" friction="1.0 0.02 0.002" condim="3"/>
+    <geom name="floor" type="plane" size="0 0 0.05" pos="0 0 -1.7" material="grid" contype="1"
+          conaffinity="2" friction="1.0 0.02 0.002" condim="3"/>
+  </worldbody>
+
+  <!-- Standing, as in scene.xml. -->
+  <keyframe>
+    <key name="stand" qpos="0 0 1.0030 1 0 0 0
+                            0 0 0 0.5   0 0 0 0.5
+                            0 0 0.384 0.768 0.384 0
+                            0 0 0.384 0.768 0.384 0"/>
+  </keyframe>
+</mujoco>

@@ -1,0 +1,233 @@
+// Robustness and fail-safe properties, short (a few simulated seconds each): pushes, the world /
+// controller model split, seeded noise, NaN injection, actuation latency, the command envelope,
+// terrain and the parallel runner. The full sweeps are `lipwalk experiment robustness`.
+
+#include "sim/robustness.h"
+
+#include <gtest/gtest.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <random>
+#include <sstream>
+
+#include "common/error.h"
+#include "sim/mujoco_robot.h"
+#include "sim/walk_runner.h"
+
+namespace lipwalk::sim {
+namespace {
+
+std::string ReadFile(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::stringstream buffer;
+  buffer << in.rdbuf();
+  return buffer.str();
+}
+
+std::filesystem::path TempDir(const std::string& name) {
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
+                                    ("lipwalk_rtest_" + name + "_" + std::to_string(::getpid()));
+  std::filesystem::remove_all(dir);
+  return dir;
+}
+
+// As the push experiment walks: the command from the start (the controller stands 1 s, steps in
+// place 2 s, then ramps to it at 0.5 m/s^2).
+WalkScenario Walk(double vx_mps, double duration_s) {
+  WalkScenario scenario;
+  scenario.duration_s = duration_s;
+  scenario.command = {CommandSegment{0.0, vx_mps, 0.0, 0.0}};
+  return scenario;
+}
+
+TEST(RobustnessTest, SmallSagittalPushIsSurvived) {
+  PushSweep sweep;
+  const PushTrial trial{"+x", 5.0, 0, 6.13};
+  const WalkSummary summary = RunWalk(PushScenario(Walk(0.3, 0.0), sweep, trial), {}, {});
+  EXPECT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
+  EXPECT_NEAR(summary.duration_s, 6.13 + 0.1 + 4.0, 2e-3);
+}
+
+TEST(RobustnessTest, HugeLateralPushFallsAndIsDetected) {
+  PushSweep sweep;
+  sweep.survive_s = 3.0;
+  const PushTrial trial{"+y", 80.0, 0, 6.0};
+  const WalkSummary summary = RunWalk(PushScenario(Walk(0.3, 0.0), sweep, trial), {}, {});
+  ASSERT_TRUE(summary.fell);
+  EXPECT_GT(summary.fall_time_s, 6.0);
+  // Damping mode, then the run stops 0.5 s after the fall.
+  EXPECT_EQ(summary.counters.mode, control::GaitMode::kDamping);
+  EXPECT_NEAR(summary.duration_s, summary.fall_time_s + 0.5, 2e-3);
+  EXPECT_NE(SummaryJson(summary).find("\"fall_time_s\": " ), std::string::npos);
+}
+
+TEST(RobustnessTest, PayloadChangesTheWorldOnly) {
+  const std::string path = robot::RobotModel::DefaultScenePath();
+  robot::RobotModel world = robot::RobotModel::Load(path);
+  const robot::RobotModel controller = robot::RobotModel::Load(path);
+  WalkScenario scenario;
+  scenario.mismatch.torso_payload_kg = 10.0;
+  scenario.mismatch.torso_com_offset_m = Eigen::Vector3d(0.03, 0.0, 0.0);
+  scenario.friction = 0.5;
+  ApplyWorld(scenario, &world);
+  const int torso = world.torso_body();
+  EXPECT_NEAR(world.mj().body_mass[torso], controller.mj().body_mass[torso] + 10.0, 1e-12);
+  EXPECT_NEAR(world.mj().body_ipos[3 * torso], controller.mj().body_ipos[3 * torso] + 0.03,
+              1e-12);
+  // The derived constants follow: the whole robot is 10 kg heavier in the world.
+  EXPECT_NEAR(world.mj().body_subtreemass[torso], controller.mj().body_subtreemass[torso] + 10.0,
+              1e-9);
+  EXPECT_EQ(world.mj().geom_friction[3 * world.floor_geom()], 0.5);
+  EXPECT_EQ(controller.mj().geom_friction[3 * controller.floor_geom()], 1.0);
+}
+
+TEST(RobustnessTest, SensorNoiseIsSeeded) {
+  WalkScenario scenario = Walk(0.1, 2.5);
+  scenario.noise = SensorNoise{1e-3, 1e-2, 5e-3, 1e-2};
+  const std::filesystem::path a = TempDir("noise_a"), b = TempDir("noise_b"),
+                              c = TempDir("noise_c");
+  RunOptions options;
+  options.out_dir = a.string();
+  RunWalk(scenario, {}, options);
+  options.out_dir = b.string();
+  RunWalk(scenario, {}, options);
+  scenario.seed = 2;
+  options.out_dir = c.string();
+  RunWalk(scenario, {}, options);
+  const std::string log_a = ReadFile(a / "log.csv");
+  ASSERT_GT(log_a.size(), 1000u);
+  EXPECT_EQ(log_a, ReadFile(b / "log.csv"));  // same seed, same log
+  EXPECT_NE(log_a, ReadFile(c / "log.csv"));  // another seed, other noise
+  for (const auto& dir : {a, b, c}) std::filesystem::remove_all(dir);
+}
+
+TEST(RobustnessTest, ShortInvalidMeasurementBurstIsHeldAndCounted) {
+  WalkScenario scenario = Walk(0.1, 5.0);
+  scenario.fault = MeasurementFault{4.0, control::kMaxConsecutiveInvalidMeasurements - 1};
+  const WalkSummary summary = RunWalk(scenario, {}, {});
+  EXPECT_EQ(summary.counters.invalid_measurements, control::kMaxConsecutiveInvalidMeasurements - 1);
+  EXPECT_FALSE(summary.fault_stop);
+  EXPECT_FALSE(summary.fell);
+  EXPECT_NEAR(summary.duration_s, 5.0, 2e-3);
+}
+
+TEST(RobustnessTest, PersistentInvalidMeasurementsEndInDampingWithoutCrash) {
+  WalkScenario scenario = Walk(0.1, 6.0);
+  scenario.fault = MeasurementFault{4.0, 200};
+  const WalkSummary summary = RunWalk(scenario, {}, {});
+  EXPECT_TRUE(summary.fault_stop);
+  EXPECT_TRUE(summary.counters.invalid_measurement_fault);
+  EXPECT_EQ(summary.counters.mode, control::GaitMode::kDamping);
+  // N invalid ticks in a row, then damping; the run stops 0.5 s later (every tick counted).
+  EXPECT_NEAR(summary.fault_time_s,
+              4.0 + 1e-3 * control::kMaxConsecutiveInvalidMeasurements, 2.5e-3);
+  EXPECT_NEAR(summary.duration_s, summary.fault_time_s + 0.5, 2e-3);
+  EXPECT_GE(summary.counters.invalid_measurements, 200);
+  EXPECT_NE(SummaryJson(summary).find("\"fault_stop\": true"), std::string::npos);
+}
+
+TEST(RobustnessTest, ActuationLatencyDelaysTorquesByExactlyNTicks) {
+  const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
+  for (int delay : {0, 2, 3}) {
+    MujocoRobot robot(model);
+    robot.SetActuationDelay(delay);
+    for (int k = 0; k < 10; ++k) {
+      control::TorqueCommand command;
+      command.torque_Nm.setConstant(1.0 + k);
+      robot.Write(command);
+      const double expected = k < delay ? 0.0 : 1.0 + (k - delay);
+      for (int a = 0; a < control::kActuatorCount; ++a) {
+        ASSERT_EQ(robot.data().mj().ctrl[a], expected) << "delay " << delay << " tick " << k;
+      }
+    }
+  }
+}
+
+TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
+  WalkScenario scenario = Walk(1.0, 4.5);
+  scenario.command.front().vy_mps = -0.5;
+  const WalkSummary summary = RunWalk(scenario, {}, {});
+  EXPECT_FALSE(summary.fell);
+  EXPECT_EQ(summary.counters.command_clamps, 4500);  // every tick asked for too much
+  EXPECT_LE(summary.counters.command_applied.vx_mps, control::kMaxCommandVx_mps + 1e-12);
+  EXPECT_GE(summary.counters.command_applied.vy_mps, -control::kMaxCommandVy_mps - 1e-12);
+  const std::string json = SummaryJson(summary);
+  EXPECT_NE(json.find("\"command_clamps\": 4500"), std::string::npos);
+  EXPECT_NE(json.find("\"tick_overruns\""), std::string::npos);
+}
+
+TEST(RobustnessTest, TerrainFieldFollowsTheSlopeAndTheSeed) {
+  const std::string path = std::string(LIPWALK_DATA_DIR) + "/models/scene_terrain.xml";
+  auto height_at = [](const robot::RobotModel& model, double x, double y) {
+    const mjModel& m = model.mj();
+    const int geom = mj_name2id(&m, mjOBJ_GEOM, "terrain");
+    const int f = m.geom_dataid[geom];
+    const int cols = m.hfield_ncol[f], rows = m.hfield_nrow[f];
+    const double* size = m.hfield_size + 4 * f;
+    const int c = static_cast<int>(std::lround((x - m.geom_pos[3 * geom] + size[0]) /
+                                               (2 * size[0]) * (cols - 1)));
+    const int r = static_cast<int>(std::lround((y - m.geom_pos[3 * geom + 1] + size[1]) /
+                                               (2 * size[1]) * (rows - 1)));
+    return m.geom_pos[3 * geom + 2] + size[2] * m.hfield_data[m.hfield_adr[f] + r * cols + c];
+  };
+  WalkScenario scenario;
+  scenario.terrain.kind = TerrainKind::kSlope;
+  scenario.terrain.slope_deg = -10.0;
+  robot::RobotModel slope = robot::RobotModel::Load(path);
+  ApplyWorld(scenario, &slope);
+  EXPECT_NEAR(height_at(slope, 0.0, 0.0), 0.0, 1e-6);
+  EXPECT_NEAR(height_at(slope, 3.0, 0.5), -2.0 * std::tan(10.0 * M_PI / 180.0), 1e-5);
+
+  scenario.terrain.kind = TerrainKind::kRough;
+  robot::RobotModel rough_a = robot::RobotModel::Load(path);
+  robot::RobotModel rough_b = robot::RobotModel::Load(path);
+  ApplyWorld(scenario, &rough_a);
+  scenario.seed = 99;
+  ApplyWorld(scenario, &rough_b);
+  double max_height = 0.0;
+  bool differ = false;
+  for (double x = 1.0; x < 4.0; x += 0.05) {
+    const double h = height_at(rough_a, x, 0.1);
+    max_height = std::max(max_height, h);
+    EXPECT_GE(h, -1e-6);
+    EXPECT_LE(h, 0.02 + 1e-6);
+    differ = differ || std::abs(h - height_at(rough_b, x, 0.1)) > 1e-4;
+  }
+  EXPECT_GT(max_height, 0.015);
+  EXPECT_TRUE(differ);
+  // The plain scene has no height field: a terrain there is an input error.
+  robot::RobotModel flat = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
+  EXPECT_THROW(ApplyWorld(scenario, &flat), InputError);
+}
+
+TEST(RobustnessTest, PushTrialsAreSeededAndRunsDoNotDependOnThreads) {
+  PushSweep sweep;
+  sweep.directions = {"+x", "+y"};
+  sweep.impulses_Ns = {10.0};
+  sweep.trials = 1;
+  sweep.settle_s = 2.0;  // a short run: pushed while stepping in place
+  sweep.survive_s = 1.0;
+  std::mt19937_64 rng_a(3), rng_b(3), rng_c(4);
+  const std::vector<PushTrial> trials = MakePushTrials(sweep, rng_a);
+  ASSERT_EQ(trials.size(), 2u);
+  EXPECT_EQ(trials[1].push_time_s, MakePushTrials(sweep, rng_b)[1].push_time_s);
+  EXPECT_NE(trials[1].push_time_s, MakePushTrials(sweep, rng_c)[1].push_time_s);
+  std::vector<WalkJob> jobs;
+  for (const PushTrial& trial : trials) {
+    jobs.push_back(WalkJob{PushScenario(Walk(0.3, 0.0), sweep, trial), {}});
+  }
+  const std::vector<WalkOutcome> one = RunWalks(jobs, 1);
+  const std::vector<WalkOutcome> two = RunWalks(jobs, 2);
+  for (std::size_t i = 0; i < jobs.size(); ++i) {
+    EXPECT_EQ(one[i].summary.end_xy_m, two[i].summary.end_xy_m);
+    EXPECT_EQ(one[i].summary.steps, two[i].summary.steps);
+    EXPECT_EQ(one[i].push_phase, two[i].push_phase);
+    EXPECT_GE(one[i].push_phase, 0.0);
+  }
+}
+
+}  // namespace
+}  // namespace lipwalk::sim
