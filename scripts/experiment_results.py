@@ -340,8 +340,8 @@ def plot_robustness(results, out_path):
 def write_robustness_report(exp_dir, manifest, results):
     push = results["push_setup"]
     lines = ["# Experiment robustness", "", manifest["description"], "",
-             f"Reproduce: `lipwalk experiment robustness --out DIR`"
-             f"{' --quick' if results['quick'] else ''} (seed {results['seed']}, "
+             f"Reproduce: `lipwalk experiment robustness --out DIR"
+             f"{' --quick' if results['quick'] else ''}` (seed {results['seed']}, "
              f"configs/experiments/robustness-push.yaml and robustness.yaml; the results do not "
              f"depend on --threads).", ""]
     if results["quick"]:

@@ -150,6 +150,13 @@ std::vector<RobustnessCase> RobustnessCases() {
          s->terrain.bump_height_m = 0.02;
          s->terrain.bump_cell_m = 0.1;
        }},
+      {"rough-1cm", "terrain", "rough ground: 10 cm cells, heights uniform in [0, 1 cm] (seeded)",
+       [terrain_scene](sim::WalkScenario* s) {
+         s->model_path = terrain_scene;
+         s->terrain.kind = sim::TerrainKind::kRough;
+         s->terrain.bump_height_m = 0.01;
+         s->terrain.bump_cell_m = 0.1;
+       }},
   };
 }
 
@@ -192,9 +199,9 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
   sim::PushSweep sweep;
   if (options.quick) {
     sweep.impulses_Ns = {5.0, 30.0};
-    sweep.trials = 2;
+    sweep.trials = 1;
   } else {
-    sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 40.0};
+    sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0};
     sweep.trials = 20;
   }
   const sim::WalkScenario push_base = ToScenario(push_config);
@@ -423,7 +430,7 @@ void RegisterExperimentCommand(CLI::App& app) {
                       "override one configuration key in every run (repeatable)");
   command->add_flag("--quiet", options->quiet, "no progress lines");
   command->add_flag("--quick", options->quick,
-                    "robustness only: a short version (2 trials at 2 levels, 12 s cases)");
+                    "robustness only: a short version (1 trial at 5 and 30 N*s, 12 s cases)");
   command->add_option("--threads", options->threads,
                       "robustness only: walks in parallel, 1 or 2 (default 2; the results do not "
                       "depend on it)")
