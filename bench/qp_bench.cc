@@ -13,11 +13,13 @@
 // The problems are few enough to stay in cache, as the IK's problem is when it has just filled it.
 //
 // Run: build-qp/bench/qp_bench --benchmark_repetitions=10 --benchmark_report_aggregates_only=true
-// and read the *_median rows (time per solve; counters: iterations and active-set size).
+// and read the *_median rows (time per solve; counters: iterations and active-set size), and
+// the *_min rows on a busy machine.
 
 #include <benchmark/benchmark.h>
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <random>
@@ -167,9 +169,15 @@ void SolveSequence(benchmark::State& state, QpStart start) {
 void Warm(benchmark::State& state) { SolveSequence(state, QpStart::kWarm); }
 void ColdOnSequence(benchmark::State& state) { SolveSequence(state, QpStart::kCold); }
 
-BENCHMARK(Cold)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Arg(100)->Arg(1000);
-BENCHMARK(Warm)->Arg(1)->Arg(3)->Arg(10)->Arg(30)->Arg(100)->Arg(1000);
-BENCHMARK(ColdOnSequence)->Arg(1)->Arg(30)->Arg(1000);
+// With repetitions, the minimum next to the median: on a machine shared with other work the
+// minimum is the better estimate of the time on a quiet core.
+double Minimum(const std::vector<double>& values) {
+  return *std::min_element(values.begin(), values.end());
+}
+
+BENCHMARK(Cold)->ArgsProduct({{1, 3, 10, 30, 100, 1000}})->ComputeStatistics("min", Minimum);
+BENCHMARK(Warm)->ArgsProduct({{1, 3, 10, 30, 100, 1000}})->ComputeStatistics("min", Minimum);
+BENCHMARK(ColdOnSequence)->ArgsProduct({{1, 30, 1000}})->ComputeStatistics("min", Minimum);
 
 }  // namespace
 }  // namespace lipwalk::qp

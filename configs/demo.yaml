@@ -12,8 +12,9 @@ sim:
   stop_at_end_s: 4.0      # the last seconds: clean stop, stepping in place (0: to the end)
 
 # Piecewise-constant velocity command: each entry holds from t_s (simulated time) until the next;
-# sorted by t_s. vx [-1.5, 1.5], vy [-0.6, 0.6] (+y left); yaw_rate_radps must be 0 (no turning
-# yet). The first 3 s are the start-up (gait.stand_s, gait.step_in_place_s) whatever the command.
+# sorted by t_s. vx [-1.5, 1.5], vy [-0.6, 0.6] (+y left), yaw_rate_radps [-1, 1], velocities in
+# the heading frame. The controller clamps to its envelope (|vx| <= 0.4, |vy| <= 0.2,
+# |yaw rate| <= 0.5) with a warning. The first 3 s are the start-up whatever the command.
 command:
   - {t_s: 0.0, vx_mps: 0.0, vy_mps: 0.0, yaw_rate_radps: 0.0}
   - {t_s: 3.0, vx_mps: 0.1, vy_mps: 0.0, yaw_rate_radps: 0.0}

@@ -61,10 +61,6 @@ const Schema<CommandSegment>& SchemaOf() {
       Number("vx_mps", &S::vx_mps, Closed(-1.5, 1.5), "forward velocity"),
       Number("vy_mps", &S::vy_mps, Closed(-0.6, 0.6), "lateral velocity, +y to the left"),
       Number("yaw_rate_radps", &S::yaw_rate_radps, Closed(-1.0, 1.0), "turning rate"),
-  }, {
-      // The controller cannot turn yet; delete this invariant when it can.
-      {"yaw_rate_radps", [](const S& segment) { return segment.yaw_rate_radps == 0.0; },
-       "turning is not supported yet, so yaw_rate_radps must be 0"},
   }};
   return schema;
 }

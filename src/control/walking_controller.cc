@@ -22,8 +22,14 @@ bool AllFinite(const Measurement& m) {
          std::isfinite(m.time_s);
 }
 
-// Level, heading along +x of W (turning is not supported yet).
-Eigen::Quaterniond HeadingOrientation() { return Eigen::Quaterniond::Identity(); }
+// Level, x axis along the heading.
+Eigen::Quaterniond HeadingOrientation(double heading_rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()));
+}
+
+Eigen::Matrix2d HeadingRotation(double heading_rad) {  // R_WH in the horizontal plane
+  return Eigen::Rotation2Dd(heading_rad).toRotationMatrix();
+}
 
 }  // namespace
 
@@ -174,7 +180,12 @@ void WalkingController::UpdateCommand(const WalkCommand& command) {
   bounded.vy_mps = std::isfinite(command.vy_mps)
                        ? std::clamp(command.vy_mps, -kMaxCommandVy_mps, kMaxCommandVy_mps)
                        : 0.0;
-  if (bounded.vx_mps != command.vx_mps || bounded.vy_mps != command.vy_mps) {
+  bounded.yaw_rate_radps =
+      std::isfinite(command.yaw_rate_radps)
+          ? std::clamp(command.yaw_rate_radps, -kMaxCommandYawRate_radps, kMaxCommandYawRate_radps)
+          : 0.0;
+  if (bounded.vx_mps != command.vx_mps || bounded.vy_mps != command.vy_mps ||
+      bounded.yaw_rate_radps != command.yaw_rate_radps) {
     ++telemetry_.command_clamps;
   }
   WalkCommand wanted = time_s_ >= walk_start_s && !stop_requested_ ? bounded : WalkCommand{};
@@ -182,6 +193,12 @@ void WalkingController::UpdateCommand(const WalkCommand& command) {
   WalkCommand& applied = telemetry_.command_applied;
   applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);
   applied.vy_mps += std::clamp(wanted.vy_mps - applied.vy_mps, -max_change, max_change);
+  const double max_yaw_change = kYawAccelerationLimit_radps2 * settings_.control_dt_s;
+  applied.yaw_rate_radps += std::clamp(wanted.yaw_rate_radps - applied.yaw_rate_radps,
+                                       -max_yaw_change, max_yaw_change);
+  if (telemetry_.mode == GaitMode::kStepping) {
+    telemetry_.heading_rad += applied.yaw_rate_radps * settings_.control_dt_s;
+  }
 }
 
 void WalkingController::StartStepping() {
@@ -278,8 +295,11 @@ void WalkingController::PlanStep() {
   const lip::Side lip_stance = ToLipSide(stance);
   const Eigen::Vector3d stance_W = kinematics_.site_pose(model_->sole_site(stance)).position_W;
   telemetry_.stance_foot_W = stance_W;
-  const Eigen::Vector3d com_rel = kinematics_.com_position_W() - stance_W;
-  const Eigen::Vector2d velocity = LipVelocity();
+  // The LIP planes are those of the heading frame H: sagittal along the heading, frontal across.
+  const Eigen::Matrix2d R_WH = HeadingRotation(telemetry_.heading_rad);
+  const Eigen::Vector2d com_rel =
+      R_WH.transpose() * (kinematics_.com_position_W() - stance_W).head<2>();
+  const Eigen::Vector2d velocity = R_WH.transpose() * LipVelocity();
   telemetry_.lip_x = Eigen::Vector2d(com_rel.x(), velocity.x());
   telemetry_.lip_y = Eigen::Vector2d(com_rel.y(), velocity.y());
   telemetry_.x_pre = lip::PredictPreImpact(lip_params_, telemetry_.lip_x, telemetry_.time_in_step_s);
@@ -317,15 +337,17 @@ void WalkingController::PlanStep() {
     telemetry_.u_y_m =
         std::isfinite(u_y_clamped) ? u_y_clamped : lateral_sign * settings_.step_width_m;
   }
-  swing_.target_xy_W = stance_W.head<2>() + Eigen::Vector2d(telemetry_.u_x_m, telemetry_.u_y_m);
+  swing_.target_xy_W =
+      stance_W.head<2>() + R_WH * Eigen::Vector2d(telemetry_.u_x_m, telemetry_.u_y_m);
   swing_.landing_z_m = stance_W.z() - settings_.landing_depth_m;
   telemetry_.swing_target_W =
       Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);
 }
 
 void WalkingController::FillIkTargets(ik::IkTargets* targets) {
-  targets->torso_orientation_W = HeadingOrientation();
-  targets->torso_angular_velocity_W.setZero();
+  targets->torso_orientation_W = HeadingOrientation(telemetry_.heading_rad);
+  targets->torso_angular_velocity_W =
+      Eigen::Vector3d(0.0, 0.0, telemetry_.command_applied.yaw_rate_radps);
   if (telemetry_.mode != GaitMode::kStepping) {
     targets->double_support = true;
     targets->stance = Side::kLeft;
@@ -357,7 +379,12 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
   telemetry_.swing_foot_W =
       kinematics_.site_pose(model_->sole_site(robot::Other(telemetry_.stance))).position_W;
   targets->swing_velocity_W = sample.velocity_W;
-  targets->swing_orientation_W = HeadingOrientation();
+  // The swing foot lands along the heading the robot will have at touchdown.
+  const double time_to_touchdown_s =
+      std::max(0.0, settings_.step_time_s - telemetry_.time_in_step_s);
+  targets->swing_orientation_W =
+      HeadingOrientation(telemetry_.heading_rad +
+                         telemetry_.command_applied.yaw_rate_radps * time_to_touchdown_s);
 }
 
 void WalkingController::IntegrateReferences(const Eigen::VectorXd& qvel_desired,

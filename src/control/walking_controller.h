@@ -111,9 +111,12 @@ struct WalkingSettings {
   double damping_mode_kd_Nms_per_rad = 20.0;
 };
 
+// Velocities in the heading frame H (x forward along the commanded heading, z up), yaw rate
+// about z.
 struct WalkCommand {
   double vx_mps = 0.0;
   double vy_mps = 0.0;
+  double yaw_rate_radps = 0.0;
 };
 
 // The command envelope the controller is validated in (tests/sim, `lipwalk experiment
@@ -122,6 +125,8 @@ struct WalkCommand {
 // (ControllerTelemetry::command_clamps); the walk runner prints one warning line per run.
 inline constexpr double kMaxCommandVx_mps = 0.4;
 inline constexpr double kMaxCommandVy_mps = 0.2;
+inline constexpr double kMaxCommandYawRate_radps = 0.5;
+inline constexpr double kYawAccelerationLimit_radps2 = 1.0;
 
 // A measurement with a NaN or Inf anywhere is not used: the controller holds the last torques
 // for that tick and counts it. After this many invalid measurements in a row (10 ms at 1 kHz)
@@ -144,6 +149,7 @@ struct ControllerTelemetry {
   Eigen::Vector2d y_pre = Eigen::Vector2d::Zero();
   Eigen::Vector2d x_star = Eigen::Vector2d::Zero();  // their targets
   Eigen::Vector2d y_star = Eigen::Vector2d::Zero();
+  double heading_rad = 0.0;  // commanded heading: the integral of the applied yaw rate
   double u_x_m = 0.0;
   double u_y_m = 0.0;
   double phi_x_m = 0.0;

@@ -57,7 +57,8 @@ enum class QpStatus {
   kInfeasible,      // the constraints have no common point (to the tolerances below)
   kIterationLimit,  // stopped after QpOptions::max_iterations active-set changes
   kNonConvex,       // H (+ regularization I) is not numerically positive definite
-  kInvalidInput,    // NaN or Inf in the data, sizes that differ from the solver's, lower > upper
+  kInvalidInput,    // NaN or Inf in the data (a bound may be infinite on its own side only),
+                    // sizes that differ from the solver's, lower > upper
 };
 
 const char* ToString(QpStatus status);
@@ -114,6 +115,8 @@ class DenseQpSolver {
   //                               (it satisfies the working set, not necessarily the rest), and
   //                               the working multipliers at that point.
   //   kNonConvex, kInvalidInput:  unchanged from the previous call (zeros before the first).
+  // Should rounding ever make x or a multiplier non-finite (the tolerances are there to prevent
+  // it; not seen in testing), they are set to zero and the status is kIterationLimit.
   QpResult Solve(const DenseQpProblem& problem, QpStart start = QpStart::kWarm);
 
   const Eigen::VectorXd& solution() const { return x_; }

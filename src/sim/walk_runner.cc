@@ -240,7 +240,8 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
 
     const Clock::time_point control_start = Clock::now();
     const control::TorqueCommand& torque =
-        controller.Step(measurement, control::WalkCommand{segment.vx_mps, segment.vy_mps});
+        controller.Step(measurement, control::WalkCommand{segment.vx_mps, segment.vy_mps,
+                                                           segment.yaw_rate_radps});
     const double tick_s = std::chrono::duration<double>(Clock::now() - control_start).count();
     controller_seconds += tick_s;
     summary.max_tick_s = std::max(summary.max_tick_s, tick_s);

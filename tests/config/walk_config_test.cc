@@ -392,9 +392,6 @@ const BadInput kBadInputs[] = {
       "10 comes after 20"}},
     {"RepeatedCommandTime", "command:\n  - {t_s: 5}\n  - {t_s: 5, vx_mps: 0.1}\n",
      {"command[1].t_s: ", "strictly increasing", "5 comes after 5"}},
-    {"YawRate", "command:\n  - {t_s: 0, yaw_rate_radps: 0.3}\n",
-     {"bad.yaml:2:14: ", "command[0].yaw_rate_radps: turning is not supported yet",
-      "(got 0.3)"}},
     {"YawRateOutOfRange", "command: [{t_s: 0, yaw_rate_radps: 2}]\n",
      {"command[0].yaw_rate_radps: 2 is out of range [-1, 1]"}},
     {"ForceWrongLength", "disturbances:\n  - {t_s: 1, force_N: [0, 50]}\n",
@@ -465,10 +462,9 @@ TEST(ValidateWalkConfig, RejectsWhatTheParserRejects) {
             "comes after 10");
 
   c = WalkConfig{};
-  c.command[0].yaw_rate_radps = 0.5;
+  c.command[0].yaw_rate_radps = 1.5;
   EXPECT_EQ(ErrorOf([&] { ValidateWalkConfig(c, "code"); }),
-            "code: command[0].yaw_rate_radps: turning is not supported yet, so yaw_rate_radps "
-            "must be 0 (got 0.5)");
+            "code: command[0].yaw_rate_radps: 1.5 is out of range [-1, 1]");
 
   c = WalkConfig{};
   c.disturbances = {{1.0, {0.0, 0.0, 2500.0}, 0.1}};
@@ -525,9 +521,8 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
             std::string::npos);
   EXPECT_EQ(error("gait.stand_s.x=1"),
             "--set: gait.stand_s: expected a number, got a mapping");
-  EXPECT_EQ(error("command=[{t_s: 0, yaw_rate_radps: 0.1}]"),
-            "--set: command[0].yaw_rate_radps: turning is not supported yet, so "
-            "yaw_rate_radps must be 0 (got 0.1)");
+  EXPECT_EQ(error("command=[{t_s: 0, yaw_rate_radps: 1.1}]"),
+            "--set: command[0].yaw_rate_radps: 1.1 is out of range [-1, 1]");
   EXPECT_EQ(c, before);
 }
 

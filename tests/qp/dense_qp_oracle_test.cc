@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <random>
 
@@ -42,6 +43,7 @@ struct Statistics {
   double worst_solution = 0.0;
   double worst_kkt = 0.0;
   int max_iterations = 0;
+  int min_active = 1 << 30;
   int max_active = 0;
 };
 
@@ -71,19 +73,23 @@ void CheckAgainstOracle(const DenseQpProblem& problem, DenseQpSolver& solver, Qp
   statistics->worst_kkt =
       std::max({statistics->worst_kkt, kkt.primal, kkt.stationarity, kkt.complementarity});
   statistics->max_iterations = std::max(statistics->max_iterations, result.iterations);
+  statistics->min_active = std::min(statistics->min_active, result.active_set_size);
   statistics->max_active = std::max(statistics->max_active, result.active_set_size);
 }
 
 void Report(const char* name, const Statistics& statistics) {
   std::printf(
-      "%s: %d solved; worst objective %.1e, solution %.1e, KKT %.1e; max iterations %d, max "
-      "active %d\n",
+      "%s: %d solved; worst objective %.1e, solution %.1e, KKT %.1e; max iterations %d, "
+      "active set %d to %d\n",
       name, statistics.solved, statistics.worst_objective, statistics.worst_solution,
-      statistics.worst_kkt, statistics.max_iterations, statistics.max_active);
+      statistics.worst_kkt, statistics.max_iterations, statistics.min_active,
+      statistics.max_active);
 }
 
 // 1000 problems of IK size: 30-40 variables, 6-12 equalities, bounds on every variable, 0-20
-// general rows; each size gets its own solver, as the IK would have.
+// general rows; each size gets its own solver, as the IK would have. The scale of g and the
+// distance of the constraints from the feasible point vary over two and three decades, so that
+// the solutions range from vertices (n active constraints) to about 25 free directions.
 TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
   std::mt19937_64 rng(20240603);
   Statistics statistics;
@@ -92,6 +98,8 @@ TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
     shape.num_variables = UniformInt(rng, 30, 40);
     shape.num_equalities = UniformInt(rng, 6, 12);
     shape.num_inequalities = UniformInt(rng, 0, 20);
+    shape.gradient_scale = std::pow(10.0, testing::Uniform(rng, -2.0, 1.0));
+    shape.side_distance = std::pow(10.0, testing::Uniform(rng, -1.0, 1.0));
     const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
     DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
     SCOPED_TRACE(trial);
@@ -104,7 +112,8 @@ TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
 }
 
 // The same property with the badly conditioned Hessians of weighted IK tasks (cond up to 1e8)
-// and small gradients (few constraints active), to cover both ends.
+// and, in alternation, small gradients and distant constraints (few of them active), to cover
+// both ends.
 TEST(DenseQpOracleTest, IllConditionedAndLightlyConstrainedProblemsAgree) {
   std::mt19937_64 rng(77);
   Statistics statistics;
@@ -117,6 +126,7 @@ TEST(DenseQpOracleTest, IllConditionedAndLightlyConstrainedProblemsAgree) {
     shape.min_eigenvalue_log10 = ill_conditioned ? -4.0 : -1.0;
     shape.max_eigenvalue_log10 = ill_conditioned ? 4.0 : 1.0;
     shape.gradient_scale = ill_conditioned ? 10.0 : 0.1;
+    shape.side_distance = ill_conditioned ? 0.5 : 5.0;
     const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
     DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
     SCOPED_TRACE(trial);

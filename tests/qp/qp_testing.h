@@ -61,6 +61,9 @@ struct RandomProblemShape {
   // Scale of g: large against H, so that the unconstrained minimum is far outside and many
   // constraints are active at the solution.
   double gradient_scale = 10.0;
+  // Largest distance of a finite bound or row side from the feasible point (when it does not
+  // pass through it).
+  double side_distance = 0.5;
 };
 
 // A random problem of the given shape that is feasible by construction: a random point x0
@@ -86,7 +89,7 @@ inline DenseQpProblem RandomFeasibleProblem(std::mt19937_64& rng, const RandomPr
     if (Chance(rng, 0.2)) {
       return at_point;
     }
-    return at_point + direction * Uniform(rng, 0.0, 0.5);
+    return at_point + direction * Uniform(rng, 0.0, shape.side_distance);
   };
   for (int i = 0; i < n; ++i) {
     if (Chance(rng, 0.03)) {

@@ -154,3 +154,53 @@ TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
 
 }  // namespace
 }  // namespace lipwalk::sim
+
+namespace lipwalk::sim {
+namespace {
+
+// Issue acceptance, shortened: 0.3 rad/s at 0.3 m/s turns the heading by the integral of the
+// command (within 10 %), without a fall.
+TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
+  WalkScenario scenario = Scenario(13.0, 0.3, 0.0);
+  scenario.command.back().yaw_rate_radps = 0.3;
+  const std::filesystem::path dir = TempDir("turn");
+  RunOptions options;
+  options.out_dir = dir.string();
+  const WalkSummary summary = RunWalk(scenario, {}, options);
+  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
+  // Unwrapped base yaw from the log, between the command's start and the end.
+  std::ifstream log(dir / "log.csv");
+  std::string line;
+  std::getline(log, line);
+  int yaw_column = 0;
+  {
+    std::stringstream header(line);
+    for (std::string name; std::getline(header, name, ','); ++yaw_column) {
+      if (name == "base_yaw") break;
+    }
+  }
+  double unwrapped = 0.0;
+  double previous = 0.0;
+  double at_start = 0.0;
+  bool started = false;
+  while (std::getline(log, line)) {
+    std::stringstream row(line);
+    std::string cell;
+    std::vector<std::string> cells;
+    while (std::getline(row, cell, ',')) cells.push_back(cell);
+    const double t = std::stod(cells[0]);
+    const double yaw = std::stod(cells[yaw_column]);
+    unwrapped += std::remainder(yaw - previous, 2.0 * M_PI);
+    previous = yaw;
+    if (!started && t >= 3.0) {
+      at_start = unwrapped;
+      started = true;
+    }
+  }
+  const double commanded = 0.3 * (scenario.duration_s - 3.0);
+  EXPECT_NEAR(unwrapped - at_start, commanded, 0.1 * commanded);
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace lipwalk::sim
