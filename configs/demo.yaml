@@ -40,6 +40,11 @@ footstep:
   sagittal: {adapt: true}   # neural regulator on the sagittal footstep
   frontal: {adapt: true}    # neural regulator on the frontal footstep
   velocity_source: angular_momentum  # angular_momentum | com_velocity
+  sagittal_gain: deadbeat   # footstep gain K: deadbeat (the paper) | lqr
+  frontal_gain: deadbeat
+  lqr_q_position: 1.0       # LQR weights on the pre-impact error, [0, 1e6]
+  lqr_q_velocity: 1.0
+  lqr_r_placement: 1.0      # LQR weight on the footstep correction, [1e-6, 1e6]
 
 regulator:
   hidden_units: 24          # integer in [1, 64]

@@ -1,5 +1,7 @@
 #include "app/walk_setup.h"
 
+#include <utility>
+
 namespace lipwalk::app {
 namespace {
 
@@ -28,6 +30,14 @@ control::WalkingSettings ToWalkingSettings(const config::WalkConfig& config) {
   s.velocity_source = config.footstep.velocity_source == config::VelocitySource::kComVelocity
                           ? control::VelocitySource::kComVelocity
                           : control::VelocitySource::kAngularMomentum;
+  for (auto [gain, plane] : {std::pair{config.footstep.sagittal_gain, &s.sagittal_gain},
+                             std::pair{config.footstep.frontal_gain, &s.frontal_gain}}) {
+    plane->kind = gain == config::FootstepGain::kLqr ? lip::StepGainKind::kLqr
+                                                     : lip::StepGainKind::kDeadbeat;
+    plane->q_position = config.footstep.lqr_q_position;
+    plane->q_velocity = config.footstep.lqr_q_velocity;
+    plane->r_placement = config.footstep.lqr_r_placement;
+  }
   s.regulator.hidden_units = config.regulator.hidden_units;
   s.regulator.learning_rate = config.regulator.learning_rate;
   s.regulator.phi_max_m = config.regulator.output_limit_m;

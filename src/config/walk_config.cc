@@ -31,6 +31,12 @@ const Names<VelocitySource>& VelocitySourceNames() {
   return names;
 }
 
+const Names<FootstepGain>& FootstepGainNames() {
+  static const Names<FootstepGain> names = {{"deadbeat", FootstepGain::kDeadbeat},
+                                            {"lqr", FootstepGain::kLqr}};
+  return names;
+}
+
 const Names<ReferenceIntegration>& ReferenceIntegrationNames() {
   static const Names<ReferenceIntegration> names = {
       {"previous_reference", ReferenceIntegration::kPreviousReference},
@@ -116,6 +122,12 @@ const Schema<FootstepConfig>& SchemaOf() {
       Section("frontal", &S::frontal, "neural regulator on the frontal plane"),
       Choice("velocity_source", &S::velocity_source, VelocitySourceNames(),
              "LIP velocity estimate"),
+      Choice("sagittal_gain", &S::sagittal_gain, FootstepGainNames(), "footstep gain K"),
+      Choice("frontal_gain", &S::frontal_gain, FootstepGainNames(), "footstep gain K"),
+      Number("lqr_q_position", &S::lqr_q_position, Closed(0.0, 1e6), "LQR weight, position"),
+      Number("lqr_q_velocity", &S::lqr_q_velocity, Closed(0.0, 1e6), "LQR weight, velocity"),
+      Number("lqr_r_placement", &S::lqr_r_placement, Closed(1e-6, 1e6),
+             "LQR weight, footstep correction"),
   }};
   return schema;
 }

@@ -63,11 +63,20 @@ struct PlaneAdaptation {
 // The CoM velocity the footstep controller uses.
 enum class VelocitySource { kAngularMomentum, kComVelocity };
 
+// The linear footstep gain K of one plane: the paper's deadbeat, or LQR on the step-to-step
+// model with the weights below (cost sum e'Qe + R du^2 over pre-impact errors).
+enum class FootstepGain { kDeadbeat, kLqr };
+
 struct FootstepConfig {
   // Sagittal adaptation is on: it removes the template's speed undershoot (the notes' finding).
   PlaneAdaptation sagittal{true};
   PlaneAdaptation frontal{true};
   VelocitySource velocity_source = VelocitySource::kAngularMomentum;
+  FootstepGain sagittal_gain = FootstepGain::kDeadbeat;
+  FootstepGain frontal_gain = FootstepGain::kDeadbeat;
+  double lqr_q_position = 1.0;   // weight on the pre-impact position error (1/m^2)
+  double lqr_q_velocity = 1.0;   // weight on the pre-impact velocity error (s^2/m^2)
+  double lqr_r_placement = 1.0;  // weight on the footstep correction (1/m^2)
 };
 
 struct RegulatorConfig {

@@ -43,6 +43,8 @@ WalkingController::WalkingController(const robot::RobotModel& model,
       feedforward_(Eigen::VectorXd::Zero(model.nv())),
       lip_params_{settings.com_height_m, settings.step_time_s},
       step_map_(lip::StepToStepMap(lip_params_)),
+      sagittal_K_(lip::MakeGain(lip_params_, settings.sagittal_gain)),
+      frontal_K_(lip::MakeGain(lip_params_, settings.frontal_gain)),
       kinematics_(model),
       ik_(model, settings.ik),
       sagittal_regulator_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
@@ -306,9 +308,9 @@ void WalkingController::PlanStep() {
   telemetry_.y_pre = lip::PredictPreImpact(lip_params_, telemetry_.lip_y, telemetry_.time_in_step_s);
 
   const WalkCommand& command = telemetry_.command_applied;
-  sagittal_law_ = lip::SagittalFootstepLaw::Make(lip_params_, command.vx_mps);
-  frontal_law_ =
-      lip::FrontalFootstepLaw::Make(lip_params_, command.vy_mps, settings_.step_width_m);
+  sagittal_law_ = lip::SagittalFootstepLaw::Make(lip_params_, command.vx_mps, sagittal_K_);
+  frontal_law_ = lip::FrontalFootstepLaw::Make(lip_params_, command.vy_mps,
+                                               settings_.step_width_m, frontal_K_);
   telemetry_.x_star = sagittal_law_.x_star;
   telemetry_.y_star = frontal_law_.Target(lip_stance);
 

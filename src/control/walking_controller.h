@@ -19,6 +19,7 @@
 #include "ik/qp_ik.h"
 #include "lip/footstep_controller.h"
 #include "lip/lip_model.h"
+#include "lip/step_gains.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
 #include "trajectory/swing_trajectory.h"
@@ -79,6 +80,8 @@ struct WalkingSettings {
   // (1.1, 1) -0.004, (1.2, 1) -0.003 m/s.
   Eigen::Vector2d sagittal_error_weights{1.2, 1.0};
   VelocitySource velocity_source = VelocitySource::kAngularMomentum;
+  lip::StepGainConfig sagittal_gain;  // deadbeat (the paper) unless LQR is chosen
+  lip::StepGainConfig frontal_gain;
   // phi_max 0.10 m: the sagittal mismatch to cancel is about 5-8 cm per step at 0.2-0.3 m/s
   // (0.05 capped the correction: 0.12 m/s for a 0.2 command).
   adaptation::RegulatorConfig regulator = [] {
@@ -231,6 +234,8 @@ class WalkingController {
   bool has_previous_qvel_desired_ = false;
   lip::LipParams lip_params_;
   lip::StepToStep step_map_;
+  Eigen::RowVector2d sagittal_K_;
+  Eigen::RowVector2d frontal_K_;
   robot::Kinematics kinematics_;
   ik::QpInverseKinematics ik_;
   PlaneRegulator sagittal_regulator_;

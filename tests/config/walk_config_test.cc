@@ -245,7 +245,7 @@ TEST(WalkConfigKeys, ListsEveryKeyOnceWithItsDefault) {
     ApplyOverride(config, key.path + "=" + key.default_value, "--set");
     EXPECT_EQ(config, WalkConfig{}) << key.path;
   }
-  EXPECT_EQ(keys.size(), 6u + 2u + 10u + 3u + 4u + 17u + 13u);
+  EXPECT_EQ(keys.size(), 6u + 2u + 10u + 8u + 4u + 17u + 13u);
   EXPECT_EQ(paths.count("gait.step_time_s"), 1u);
   EXPECT_EQ(paths.count("pd.hip_roll.kp"), 1u);
   EXPECT_EQ(paths.count("footstep.frontal.adapt"), 1u);

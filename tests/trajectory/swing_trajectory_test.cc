@@ -56,10 +56,14 @@ void CheckScalarBezierAgainstDeCasteljau(std::mt19937_64& rng) {
                              (h * h);
     EXPECT_NEAR(Bezier(control, s, 1), first_fd, 1e-7) << "degree " << kCount - 1;
     EXPECT_NEAR(Bezier(control, s, 2), second_fd, 2e-4) << "degree " << kCount - 1;
-    // End derivatives of a Bezier curve are fixed by the end control points.
-    constexpr double n = static_cast<double>(kCount - 1);
-    EXPECT_NEAR(Bezier(control, 0.0, 1), n * (control[1] - control[0]), 1e-12);
-    EXPECT_NEAR(Bezier(control, 1.0, 1), n * (control[kCount - 1] - control[kCount - 2]), 1e-12);
+    // End derivatives of a Bezier curve are fixed by the end control points (a curve of degree
+    // 0 has one point and no such pair: UBSan caught the out-of-range read).
+    if constexpr (kCount >= 2) {
+      constexpr double n = static_cast<double>(kCount - 1);
+      EXPECT_NEAR(Bezier(control, 0.0, 1), n * (control[1] - control[0]), 1e-12);
+      EXPECT_NEAR(Bezier(control, 1.0, 1), n * (control[kCount - 1] - control[kCount - 2]),
+                  1e-12);
+    }
     // A polynomial of degree n has a zero derivative of order n + 1.
     EXPECT_EQ(Bezier(control, s, static_cast<int>(kCount)), 0.0);
   }
