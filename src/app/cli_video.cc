@@ -35,16 +35,8 @@ struct VideoOptions {
 };
 
 int RunVideoCommand(const VideoOptions& options) {
-  config::WalkConfig walk_config = options.config_path.empty()
-                                       ? config::DemoConfig()
-                                       : config::LoadWalkConfig(options.config_path);
-  for (const std::string& assignment : options.overrides) {
-    config::ApplyOverride(walk_config, assignment, "--set " + assignment);
-  }
-  if (options.duration_s > 0.0) {
-    config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(options.duration_s),
-                          "--duration");
-  }
+  const config::WalkConfig walk_config =
+      ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
   const sim::WalkScenario scenario = ToScenario(walk_config);
   // The renderer's own copy of the model: same geometry as the simulated world.
   const robot::RobotModel model = robot::RobotModel::Load(

@@ -29,12 +29,8 @@ struct ViewOptions {
 };
 
 int RunViewCommand(const ViewOptions& options) {
-  config::WalkConfig walk_config = options.config_path.empty()
-                                       ? config::DemoConfig()
-                                       : config::LoadWalkConfig(options.config_path);
-  for (const std::string& assignment : options.overrides) {
-    config::ApplyOverride(walk_config, assignment, "--set " + assignment);
-  }
+  const config::WalkConfig walk_config =
+      ResolveWalkConfig(options.config_path, options.overrides, 0.0);
   render::ViewerOptions viewer;
   viewer.scenario = ToScenario(walk_config);
   viewer.settings = ToWalkingSettings(walk_config);

@@ -27,16 +27,8 @@ struct WalkOptions {
 };
 
 int RunWalkCommand(const WalkOptions& options) {
-  config::WalkConfig walk_config = options.config_path.empty()
-                                       ? config::DemoConfig()
-                                       : config::LoadWalkConfig(options.config_path);
-  for (const std::string& assignment : options.overrides) {
-    config::ApplyOverride(walk_config, assignment, "--set " + assignment);
-  }
-  if (options.duration_s > 0.0) {
-    config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(options.duration_s),
-                          "--duration");
-  }
+  const config::WalkConfig walk_config =
+      ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
   std::error_code error;
   std::filesystem::create_directories(options.out_dir, error);
   if (error) {
