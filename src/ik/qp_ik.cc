@@ -58,10 +58,8 @@ void QpInverseKinematics::AddWeightedRows(
 }
 
 void QpInverseKinematics::FillBounds(qp::DenseQpProblem& problem,
-                                     const robot::Kinematics& kinematics,
                                      const Eigen::Ref<const Eigen::VectorXd>& qpos_reference,
                                      int passive_a, int passive_b) const {
-  (void)kinematics;
   problem.lower.setConstant(-kInfinity);  // floating base: unbounded
   problem.upper.setConstant(kInfinity);
   const double dt = settings_.dt_s;
@@ -173,7 +171,7 @@ const IkResult& QpInverseKinematics::Solve(robot::Kinematics& kinematics,
     problem.eq_rhs(6) = kinematics.qvel()(passive_a);
     problem.eq_rhs(7) = kinematics.qvel()(passive_b);
   }
-  FillBounds(problem, kinematics, qpos_reference, passive_a, passive_b);
+  FillBounds(problem, qpos_reference, passive_a, passive_b);
 
   const qp::QpResult qp_result = ws.solver.Solve(problem);
   result_.status = qp_result.status;

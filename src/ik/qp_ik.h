@@ -89,7 +89,7 @@ class QpInverseKinematics {
   void AddWeightedRows(
       const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>& jacobian,
                        const Eigen::Vector3d& target, double weight);
-  void FillBounds(qp::DenseQpProblem& problem, const robot::Kinematics& kinematics,
+  void FillBounds(qp::DenseQpProblem& problem,
                   const Eigen::Ref<const Eigen::VectorXd>& qpos_reference, int passive_a,
                   int passive_b) const;
 

@@ -27,7 +27,6 @@ void MujocoRobot::FinishTick() {
 }
 
 const control::Measurement& MujocoRobot::Read() {
-  const mjModel& m = model_->mj();
   const mjData& d = data_.mj();
   control::Measurement& out = measurement_;
   out.time_s = d.time;
@@ -51,7 +50,6 @@ const control::Measurement& MujocoRobot::Read() {
       }
     }
   }
-  (void)m;
   if (noisy_) {
     for (int a = 0; a < control::kActuatorCount; ++a) {
       out.joint_position_rad(a) += noise_.encoder_rad * normal_(noise_rng_);
