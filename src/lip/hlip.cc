@@ -5,21 +5,9 @@
 #include <string>
 
 #include "common/error.h"
+#include "lip/range_check.h"
 
 namespace lipwalk::lip {
-namespace {
-
-void RequireInRange(const std::string& field, double value, double lo, double hi,
-                    const char* unit) {
-  if (!(value >= lo && value <= hi)) {  // written so that NaN fails too
-    std::ostringstream message;
-    message << field << " = " << value << " is out of range: must be in [" << lo << ", " << hi
-            << "] " << unit;
-    throw InputError(message.str());
-  }
-}
-
-}  // namespace
 
 // The formulas below are written so that at Td = 0 they perform the same floating-point operations
 // as their lip_model.cc counterparts (x + 0, x * 1, x / 1 are exact): the H-LIP at Td = 0 IS the

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/error.h"
+#include "lip/range_check.h"
 
 namespace lipwalk::lip {
 namespace {
@@ -19,16 +20,6 @@ constexpr int kMaxNewtonSteps = 100;
 // mode, Q v != 0) and of the final DARE residual.
 constexpr double kInputTol = 1e-12;
 constexpr double kResidualTol = 1e-9;
-
-void RequireInRange(const std::string& field, double value, double lo, double hi,
-                    const char* unit) {
-  if (!(value >= lo && value <= hi)) {  // written so that NaN fails too
-    std::ostringstream message;
-    message << field << " = " << value << " is out of range: must be in [" << lo << ", " << hi
-            << "] " << unit;
-    throw InputError(message.str());
-  }
-}
 
 // Smallest eigenvalue of a symmetric 2x2 matrix, in closed form.
 double MinEigenvalue(const Eigen::Matrix2d& m) {

@@ -8,19 +8,10 @@
 #include <string>
 
 #include "common/error.h"
+#include "lip/range_check.h"
 
 namespace lipwalk::lip {
 namespace {
-
-void RequireInRange(const std::string& field, double value, double lo, double hi,
-                    const char* unit) {
-  if (!(value >= lo && value <= hi)) {  // written so that NaN fails too
-    std::ostringstream message;
-    message << field << " = " << value << " is out of range: must be in [" << lo << ", " << hi
-            << "] " << unit;
-    throw InputError(message.str());
-  }
-}
 
 void ValidateLip(const std::string& prefix, const LipParams& params) {
   RequireInRange(prefix + ".z0_m", params.z0_m, kMinZ0_m, kMaxZ0_m, "m");
