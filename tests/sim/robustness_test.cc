@@ -2,6 +2,7 @@
 // controller model split, seeded noise, NaN injection, actuation latency, the command envelope,
 // terrain and the parallel runner. The full sweeps are `lipwalk experiment robustness`.
 
+#include "sim_testing.h"
 #include "sim/robustness.h"
 
 #include <gtest/gtest.h>
@@ -20,19 +21,8 @@
 namespace lipwalk::sim {
 namespace {
 
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("lipwalk_rtest_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
+using testing::ReadFile;
+using testing::TempDir;
 
 // As the push experiment walks: the command from the start (the controller stands 1 s, steps in
 // place 2 s, then ramps to it at 0.5 m/s^2).

@@ -2,6 +2,7 @@
 // each, so CI stays fast). The long ones run with scripts/acceptance.sh. Every check reads what
 // the simulation did (base motion, falls), never what the controller says about itself.
 
+#include "sim_testing.h"
 #include "sim/walk_runner.h"
 
 #include <gtest/gtest.h>
@@ -16,19 +17,8 @@
 namespace lipwalk::sim {
 namespace {
 
-std::string ReadFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return buffer.str();
-}
-
-std::filesystem::path TempDir(const std::string& name) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("lipwalk_test_" + name + "_" + std::to_string(::getpid()));
-  std::filesystem::remove_all(dir);
-  return dir;
-}
+using testing::ReadFile;
+using testing::TempDir;
 
 WalkScenario Scenario(double duration_s, double vx_mps, double vy_mps) {
   WalkScenario scenario;
