@@ -31,7 +31,7 @@ gait:
   swing_clearance_m: 0.09   # swing foot apex, [0.02, 0.25]
   landing_depth_m: 0.003    # swing target below the floor, [0, 0.03]
   touchdown_min_phase: 0.95 # earliest stance switch on contact, fraction of T, [0.3, 1]
-  swing_horizontal_finish_phase: 0.7  # swing foot's horizontal motion done at, x T, [0.3, 1]
+  swing_horizontal_finish_phase: 0.85 # swing foot's horizontal motion done at, x T, [0.3, 1]
   late_touchdown_phase: 1.3 # switch without contact at this fraction of T, [1, 2]
   stand_s: 1.0              # balance before stepping, [0, 10]
   step_in_place_s: 2.0      # stepping in place before the command applies, [0, 30]
@@ -75,7 +75,7 @@ ik:
 # Joint PD: kp in Nm/rad [0, 5000], kd in Nm s/rad [0, 500].
 pd:
   hip_roll: {kp: 500, kd: 100}
-  hip_yaw: {kp: 300, kd: 10}
+  hip_yaw: {kp: 600, kd: 30}
   hip_pitch: {kp: 600, kd: 100}
   knee: {kp: 600, kd: 100}
   ankle: {kp: 200, kd: 5}   # swing ankle; the stance ankle gets zero torque

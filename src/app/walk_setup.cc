@@ -40,6 +40,14 @@ control::WalkingSettings ToWalkingSettings(const config::WalkConfig& config) {
   s.stand_s = gait.stand_s;
   s.step_in_place_s = gait.step_in_place_s;
 
+  const config::EnvelopeConfig& envelope = config.envelope;
+  s.envelope.max_forward_mps = envelope.max_forward_mps;
+  s.envelope.max_backward_mps = envelope.max_backward_mps;
+  s.envelope.max_lateral_mps = envelope.max_lateral_mps;
+  s.envelope.max_yaw_rate_radps = envelope.max_yaw_rate_radps;
+  s.envelope.acceleration_limit_mps2 = envelope.acceleration_mps2;
+  s.envelope.yaw_acceleration_limit_radps2 = envelope.yaw_acceleration_radps2;
+
   s.adapt_sagittal = config.footstep.sagittal.adapt;
   s.adapt_frontal = config.footstep.frontal.adapt;
   s.velocity_source = config.footstep.velocity_source == config::VelocitySource::kComVelocity

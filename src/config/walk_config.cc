@@ -106,6 +106,23 @@ const Schema<GaitConfig>& SchemaOf() {
 }
 
 template <>
+const Schema<EnvelopeConfig>& SchemaOf() {
+  using S = EnvelopeConfig;
+  static const Schema<S> schema{Style::kBlock, {
+      Number("max_forward_mps", &S::max_forward_mps, Closed(0.0, 1.5), "largest vx"),
+      Number("max_backward_mps", &S::max_backward_mps, Closed(0.0, 1.5), "largest -vx"),
+      Number("max_lateral_mps", &S::max_lateral_mps, Closed(0.0, 0.6), "largest |vy|"),
+      Number("max_yaw_rate_radps", &S::max_yaw_rate_radps, Closed(0.0, 1.0),
+             "largest |yaw rate|"),
+      Number("acceleration_mps2", &S::acceleration_mps2, Closed(0.01, 5.0),
+             "rate limit on vx and vy"),
+      Number("yaw_acceleration_radps2", &S::yaw_acceleration_radps2, Closed(0.01, 10.0),
+             "rate limit on the yaw rate"),
+  }};
+  return schema;
+}
+
+template <>
 const Schema<PlaneAdaptation>& SchemaOf() {
   using S = PlaneAdaptation;
   static const Schema<S> schema{Style::kFlow, {
@@ -207,6 +224,7 @@ const Schema<WalkConfig>& SchemaOf() {
       List("command", &S::command, "piecewise-constant velocity schedule, sorted by t_s",
            StrictlyIncreasing("t_s", &CommandSegment::t_s)),
       List("disturbances", &S::disturbances, "forces on the torso, in any order"),
+      Section("envelope", &S::envelope, "command limits: clamped beyond, rate limited"),
       Section("gait", &S::gait, "step timing and geometry"),
       Section("footstep", &S::footstep, "footstep controller"),
       Section("regulator", &S::regulator, "neural regulator of the footstep"),
@@ -378,6 +396,7 @@ std::string ToString(ReferenceIntegration integration) {
   bool operator==(const T& a, const T& b) { return schema::EqualStruct(a, b); }       \
   bool operator!=(const T& a, const T& b) { return !schema::EqualStruct(a, b); }
 LIPWALK_CONFIG_EQUALITY(SimConfig)
+LIPWALK_CONFIG_EQUALITY(EnvelopeConfig)
 LIPWALK_CONFIG_EQUALITY(CommandSegment)
 LIPWALK_CONFIG_EQUALITY(Disturbance)
 LIPWALK_CONFIG_EQUALITY(GaitConfig)

@@ -49,13 +49,24 @@ struct GaitConfig {
   // near 0.83 T, still short of its target: switching then made every step land short and early,
   // which the deadbeat law turns into a persistent -0.17 m/s error. 0.95 T waits for the landing.
   double touchdown_min_phase = 0.95;
-  double swing_horizontal_finish_phase = 0.7;  // the last part of the swing only lowers the foot
+  double swing_horizontal_finish_phase = 0.85;  // the last part of the swing only lowers the foot
   double late_touchdown_phase = 1.3;   // switch without contact at this fraction of T
   double stand_s = 1.0;                // balance before stepping
   double step_in_place_s = 2.0;        // stepping in place before the command applies
 };
 
 // Whether the neural regulator corrects the footstep on one plane.
+// The controller's command envelope: commands beyond it are clamped (with a warning, counted),
+// changes are rate limited.
+struct EnvelopeConfig {
+  double max_forward_mps = 0.4;
+  double max_backward_mps = 0.4;
+  double max_lateral_mps = 0.2;
+  double max_yaw_rate_radps = 0.5;
+  double acceleration_mps2 = 0.5;        // rate limit on vx and vy
+  double yaw_acceleration_radps2 = 1.0;  // rate limit on the yaw rate
+};
+
 struct PlaneAdaptation {
   bool adapt = false;
 };
@@ -117,7 +128,7 @@ struct PdGains {
 
 struct PdConfig {
   PdGains hip_roll{500.0, 100.0};
-  PdGains hip_yaw{300.0, 10.0};
+  PdGains hip_yaw{600.0, 30.0};
   PdGains hip_pitch{600.0, 100.0};
   PdGains knee{600.0, 100.0};
   PdGains ankle{200.0, 5.0};  // swing ankle; the stance ankle gets zero torque
@@ -129,6 +140,7 @@ struct WalkConfig {
   SimConfig sim;
   std::vector<CommandSegment> command{CommandSegment{}};  // sorted by t_s
   std::vector<Disturbance> disturbances;
+  EnvelopeConfig envelope;
   GaitConfig gait;
   FootstepConfig footstep;
   RegulatorConfig regulator;
@@ -177,6 +189,8 @@ std::string ToString(VelocitySource source);
 std::string ToString(ReferenceIntegration integration);
 
 // Field-by-field equality, exact for numbers (a configuration round-trips bit for bit).
+bool operator==(const EnvelopeConfig& a, const EnvelopeConfig& b);
+bool operator!=(const EnvelopeConfig& a, const EnvelopeConfig& b);
 bool operator==(const SimConfig& a, const SimConfig& b);
 bool operator!=(const SimConfig& a, const SimConfig& b);
 bool operator==(const CommandSegment& a, const CommandSegment& b);

@@ -173,29 +173,32 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
 
 void WalkingController::UpdateCommand(const WalkCommand& command) {
   const double walk_start_s = settings_.stand_s + settings_.step_in_place_s;
-  // The envelope first (kMaxCommandVx_mps, kMaxCommandVy_mps): clamp and count.
+  // The envelope first: clamp and count.
+  const CommandEnvelope& envelope = settings_.envelope;
   telemetry_.command_requested = command;
   WalkCommand bounded;
   bounded.vx_mps = std::isfinite(command.vx_mps)
-                       ? std::clamp(command.vx_mps, -kMaxCommandVx_mps, kMaxCommandVx_mps)
+                       ? std::clamp(command.vx_mps, -envelope.max_backward_mps,
+                                    envelope.max_forward_mps)
                        : 0.0;
   bounded.vy_mps = std::isfinite(command.vy_mps)
-                       ? std::clamp(command.vy_mps, -kMaxCommandVy_mps, kMaxCommandVy_mps)
+                       ? std::clamp(command.vy_mps, -envelope.max_lateral_mps,
+                                    envelope.max_lateral_mps)
                        : 0.0;
-  bounded.yaw_rate_radps =
-      std::isfinite(command.yaw_rate_radps)
-          ? std::clamp(command.yaw_rate_radps, -kMaxCommandYawRate_radps, kMaxCommandYawRate_radps)
-          : 0.0;
+  bounded.yaw_rate_radps = std::isfinite(command.yaw_rate_radps)
+                               ? std::clamp(command.yaw_rate_radps, -envelope.max_yaw_rate_radps,
+                                            envelope.max_yaw_rate_radps)
+                               : 0.0;
   if (bounded.vx_mps != command.vx_mps || bounded.vy_mps != command.vy_mps ||
       bounded.yaw_rate_radps != command.yaw_rate_radps) {
     ++telemetry_.command_clamps;
   }
   WalkCommand wanted = time_s_ >= walk_start_s && !stop_requested_ ? bounded : WalkCommand{};
-  const double max_change = settings_.command_acceleration_limit_mps2 * settings_.control_dt_s;
+  const double max_change = envelope.acceleration_limit_mps2 * settings_.control_dt_s;
   WalkCommand& applied = telemetry_.command_applied;
   applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);
   applied.vy_mps += std::clamp(wanted.vy_mps - applied.vy_mps, -max_change, max_change);
-  const double max_yaw_change = kYawAccelerationLimit_radps2 * settings_.control_dt_s;
+  const double max_yaw_change = envelope.yaw_acceleration_limit_radps2 * settings_.control_dt_s;
   applied.yaw_rate_radps += std::clamp(wanted.yaw_rate_radps - applied.yaw_rate_radps,
                                        -max_yaw_change, max_yaw_change);
   if (telemetry_.mode == GaitMode::kStepping) {

@@ -41,6 +41,19 @@ enum class ReferenceIntegration {
   kMeasured,           // q_d = q + dt qdot_d (the paper's text)
 };
 
+// The command envelope: a command outside it (or not finite: taken as 0) is clamped to it
+// before the rate limit, and every tick that needed the clamp is counted
+// (ControllerTelemetry::command_clamps); the walk runner prints one warning line per run.
+// The defaults are what `lipwalk experiment envelope` walked for 20 s (README, "Envelope").
+struct CommandEnvelope {
+  double max_forward_mps = 0.4;
+  double max_backward_mps = 0.4;   // |vx| for vx < 0
+  double max_lateral_mps = 0.2;    // |vy|
+  double max_yaw_rate_radps = 0.5;
+  double acceleration_limit_mps2 = 0.5;      // rate limit on vx and vy
+  double yaw_acceleration_limit_radps2 = 1.0;
+};
+
 struct WalkingSettings {
   double control_dt_s = 0.001;
   // Gait and LIP template.
@@ -62,10 +75,13 @@ struct WalkingSettings {
   // the landing point at this fraction of the swing; the last part of the swing only lowers the
   // foot. The foot then arrives over its target before it can touch (it touched at ~0.83 T
   // while still 4-5 cm short), and the sideways / fore-aft motion is over before the impact.
-  double swing_horizontal_finish_phase = 0.7;
+  // 0.85 rather than 0.7: a faster swing is a larger yaw reaction on the stance foot (the leg
+  // accelerates forward 0.2 m beside it); ramping to 1.0 m/s at 0.1 m/s^2, 0.7 fell at 14.9 s
+  // and 0.85 walked 70 s (both with hip yaw 600/30).
+  double swing_horizontal_finish_phase = 0.85;
   double stand_s = 1.0;
   double step_in_place_s = 2.0;
-  double command_acceleration_limit_mps2 = 0.5;  // rate limit on the velocity command
+  CommandEnvelope envelope;
   // Footstep control.
   // Sagittal adaptation on by default: the template alone (with the defaults below) walks at
   // -0.035 m/s for a 0 command and 0.106 m/s for 0.2 (the deadbeat law leaves
@@ -97,7 +113,11 @@ struct WalkingSettings {
   ReferenceIntegration reference_integration = ReferenceIntegration::kPreviousReference;
   double max_reference_offset_rad = 0.5;
   JointGains hip_roll{500, 100};
-  JointGains hip_yaw{300, 10};
+  // Hip yaw 600/30, not 300/10: the hip yaws hold the torso's yaw against the swing leg's
+  // reaction. With 300/10 the torso yawed +-0.2 rad each step at 0.8 m/s, the swing foot landed
+  // 0.2 rad off its heading and the stance foot slipped 0.13 rad in yaw per step; the ramp to
+  // 1.2 m/s fell at 13.3 s (600/30: +-0.08 rad, 0.06 rad landing, 0.06 rad slip, at 8-9 s).
+  JointGains hip_yaw{600, 30};
   JointGains hip_pitch{600, 100};
   JointGains knee{600, 100};
   JointGains ankle{200, 5};
@@ -122,14 +142,6 @@ struct WalkCommand {
   double yaw_rate_radps = 0.0;
 };
 
-// The command envelope the controller is validated in (tests/sim, `lipwalk experiment
-// robustness`): |vx| <= 0.4 m/s, |vy| <= 0.2 m/s. A command outside it (or not finite: taken as
-// 0) is clamped to it before the rate limit, and every tick that needed the clamp is counted
-// (ControllerTelemetry::command_clamps); the walk runner prints one warning line per run.
-inline constexpr double kMaxCommandVx_mps = 0.4;
-inline constexpr double kMaxCommandVy_mps = 0.2;
-inline constexpr double kMaxCommandYawRate_radps = 0.5;
-inline constexpr double kYawAccelerationLimit_radps2 = 1.0;
 
 // A measurement with a NaN or Inf anywhere is not used: the controller holds the last torques
 // for that tick and counts it. After this many invalid measurements in a row (10 ms at 1 kHz)

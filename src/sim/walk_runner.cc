@@ -193,7 +193,8 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
            "cmd_applied_vx,cmd_applied_vy,stance,mode,steps,lateral_error,sagittal_error,"
            "lip_x_p,lip_x_v,lip_y_p,lip_y_v,x_star_p,x_star_v,y_star_p,y_star_v,u_x,u_y,"
            "phi_x,phi_y,stance_foot_x,stance_foot_y,push_fx,push_fy,push_fz,qp_status,"
-           "swing_x,swing_y,swing_z,swing_ref_x,swing_ref_y,swing_ref_z,base_roll,base_pitch";
+           "swing_x,swing_y,swing_z,swing_ref_x,swing_ref_y,swing_ref_z,base_roll,base_pitch,"
+           "heading,cmd_yaw_rate,cmd_applied_yaw_rate,stance_foot_yaw";
     for (const char* side : {"left", "right"}) {
       for (const char* joint : kLegJointColumns) {
         log << ",q_" << side << "_" << joint << ",qd_" << side << "_" << joint << ",tau_" << side
@@ -254,10 +255,13 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
       warned_command = true;
       std::cerr << "lipwalk: warning: t = " << t_s << " s: command vx "
                 << telemetry.command_requested.vx_mps << " m/s, vy "
-                << telemetry.command_requested.vy_mps
-                << " m/s is outside the controller's envelope |vx| <= "
-                << control::kMaxCommandVx_mps << ", |vy| <= " << control::kMaxCommandVy_mps
-                << " m/s: clamped to it (every such tick is counted in summary.json "
+                << telemetry.command_requested.vy_mps << " m/s, yaw rate "
+                << telemetry.command_requested.yaw_rate_radps
+                << " rad/s is outside the controller's envelope vx in ["
+                << -settings.envelope.max_backward_mps << ", " << settings.envelope.max_forward_mps
+                << "], |vy| <= " << settings.envelope.max_lateral_mps
+                << " m/s, |yaw rate| <= " << settings.envelope.max_yaw_rate_radps
+                << " rad/s: clamped to it (every such tick is counted in summary.json "
                    "safety.command_clamps)\n";
     }
     if (telemetry.steps != last_steps) {
@@ -316,7 +320,10 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
       }
       const Eigen::Matrix3d rotation = orientation.toRotationMatrix();
       log << ',' << std::atan2(rotation(2, 1), rotation(2, 2)) << ','
-          << std::asin(std::clamp(-rotation(2, 0), -1.0, 1.0));
+          << std::asin(std::clamp(-rotation(2, 0), -1.0, 1.0)) << ',' << telemetry.heading_rad
+          << ',' << segment.yaw_rate_radps << ',' << telemetry.command_applied.yaw_rate_radps
+          << ','
+          << robot::YawOf(kin.site_pose(controller_model.sole_site(telemetry.stance)).rotation_W);
       for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
         for (int j = 0; j < robot::kLegJointCount; ++j) {
           const int a = controller_model.leg(side, static_cast<robot::LegJoint>(j)).actuator_id;

@@ -21,6 +21,14 @@ void ExpectSameTask(const ik::TaskWeight& a, const ik::TaskWeight& b, const char
 TEST(WalkSetupTest, ConfigDefaultsAreTheControllerDefaults) {
   const control::WalkingSettings from_config = ToWalkingSettings(config::WalkConfig{});
   const control::WalkingSettings defaults;
+  EXPECT_EQ(from_config.envelope.max_forward_mps, defaults.envelope.max_forward_mps);
+  EXPECT_EQ(from_config.envelope.max_backward_mps, defaults.envelope.max_backward_mps);
+  EXPECT_EQ(from_config.envelope.max_lateral_mps, defaults.envelope.max_lateral_mps);
+  EXPECT_EQ(from_config.envelope.max_yaw_rate_radps, defaults.envelope.max_yaw_rate_radps);
+  EXPECT_EQ(from_config.envelope.acceleration_limit_mps2,
+            defaults.envelope.acceleration_limit_mps2);
+  EXPECT_EQ(from_config.envelope.yaw_acceleration_limit_radps2,
+            defaults.envelope.yaw_acceleration_limit_radps2);
   EXPECT_EQ(from_config.step_time_s, defaults.step_time_s);
   EXPECT_EQ(from_config.step_width_m, defaults.step_width_m);
   EXPECT_EQ(from_config.com_height_m, defaults.com_height_m);

@@ -63,7 +63,7 @@ TEST(WalkConfigDefaults, AreTheDocumentedValues) {
   EXPECT_EQ(c.gait.swing_clearance_m, 0.09);
   EXPECT_EQ(c.gait.landing_depth_m, 0.003);
   EXPECT_EQ(c.gait.touchdown_min_phase, 0.95);
-  EXPECT_EQ(c.gait.swing_horizontal_finish_phase, 0.7);
+  EXPECT_EQ(c.gait.swing_horizontal_finish_phase, 0.85);
   EXPECT_EQ(c.gait.late_touchdown_phase, 1.3);
   EXPECT_EQ(c.gait.stand_s, 1.0);
   EXPECT_EQ(c.gait.step_in_place_s, 2.0);
@@ -92,7 +92,7 @@ TEST(WalkConfigDefaults, AreTheDocumentedValues) {
   EXPECT_EQ(c.ik.damping, 1.0e-3);
   EXPECT_EQ(c.ik.max_reference_offset_rad, 0.5);
   EXPECT_EQ(c.pd.hip_roll, (PdGains{500.0, 100.0}));
-  EXPECT_EQ(c.pd.hip_yaw, (PdGains{300.0, 10.0}));
+  EXPECT_EQ(c.pd.hip_yaw, (PdGains{600.0, 30.0}));
   EXPECT_EQ(c.pd.hip_pitch, (PdGains{600.0, 100.0}));
   EXPECT_EQ(c.pd.knee, (PdGains{600.0, 100.0}));
   EXPECT_EQ(c.pd.ankle, (PdGains{200.0, 5.0}));
@@ -245,7 +245,7 @@ TEST(WalkConfigKeys, ListsEveryKeyOnceWithItsDefault) {
     ApplyOverride(config, key.path + "=" + key.default_value, "--set");
     EXPECT_EQ(config, WalkConfig{}) << key.path;
   }
-  EXPECT_EQ(keys.size(), 6u + 2u + 10u + 8u + 4u + 17u + 13u);
+  EXPECT_EQ(keys.size(), 6u + 6u + 2u + 10u + 8u + 4u + 17u + 13u);
   EXPECT_EQ(paths.count("gait.step_time_s"), 1u);
   EXPECT_EQ(paths.count("pd.hip_roll.kp"), 1u);
   EXPECT_EQ(paths.count("footstep.frontal.adapt"), 1u);
@@ -335,7 +335,7 @@ const BadInput kBadInputs[] = {
       "the keys of gait are: step_time_s, step_width_m, com_height_m"}},
     {"UnknownTopLevelKey", "sim: {}\ngati:\n  step_time_s: 0.3\n",
      {"bad.yaml:2:1: ", "gati: unknown key", "did you mean gait?",
-      "the top-level keys are: sim, command, disturbances, gait, footstep, regulator, ik, pd"}},
+      "the top-level keys are: sim, command, disturbances, envelope, gait, footstep, regulator, ik, pd"}},
     {"UnknownKeyFarFromAny", "sim: {speed_of_light: 3}\n",
      {"sim.speed_of_light: unknown key; the keys of sim are: duration_s, seed"}},
     {"UnknownKeyInListItem", "command:\n  - {t_s: 0, vx: 0.1}\n",

@@ -137,13 +137,14 @@ TEST(RobustnessTest, ActuationLatencyDelaysTorquesByExactlyNTicks) {
 }
 
 TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
-  WalkScenario scenario = Walk(1.0, 4.5);
-  scenario.command.front().vy_mps = -0.5;
+  const control::CommandEnvelope envelope;
+  WalkScenario scenario = Walk(envelope.max_forward_mps + 0.5, 4.5);
+  scenario.command.front().vy_mps = -(envelope.max_lateral_mps + 0.3);
   const WalkSummary summary = RunWalk(scenario, {}, {});
   EXPECT_FALSE(summary.fell);
   EXPECT_EQ(summary.counters.command_clamps, 4500);  // every tick asked for too much
-  EXPECT_LE(summary.counters.command_applied.vx_mps, control::kMaxCommandVx_mps + 1e-12);
-  EXPECT_GE(summary.counters.command_applied.vy_mps, -control::kMaxCommandVy_mps - 1e-12);
+  EXPECT_LE(summary.counters.command_applied.vx_mps, envelope.max_forward_mps + 1e-12);
+  EXPECT_GE(summary.counters.command_applied.vy_mps, -envelope.max_lateral_mps - 1e-12);
   const std::string json = SummaryJson(summary);
   EXPECT_NE(json.find("\"command_clamps\": 4500"), std::string::npos);
   EXPECT_NE(json.find("\"tick_overruns\""), std::string::npos);
