@@ -13,12 +13,22 @@ sim:
 
 # Piecewise-constant velocity command: each entry holds from t_s (simulated time) until the next;
 # sorted by t_s. vx [-1.5, 1.5], vy [-0.6, 0.6] (+y left), yaw_rate_radps [-1, 1], velocities in
-# the heading frame. The controller clamps to its envelope (|vx| <= 0.4, |vy| <= 0.2,
-# |yaw rate| <= 0.5) with a warning. The first 3 s are the start-up whatever the command.
+# the heading frame. The controller clamps the command to its envelope (below) with a warning and
+# rate-limits it. The first 3 s are the start-up whatever the command.
 command:
   - {t_s: 0.0, vx_mps: 0.0, vy_mps: 0.0, yaw_rate_radps: 0.0}
   - {t_s: 3.0, vx_mps: 0.1, vy_mps: 0.0, yaw_rate_radps: 0.0}
   - {t_s: 15.0, vx_mps: 0.2, vy_mps: 0.0, yaw_rate_radps: 0.0}
+
+# The controller's command envelope: the largest commands `lipwalk experiment envelope` walked
+# for 20 s (beyond them: clamped, counted, one warning); changes are rate limited.
+envelope:
+  max_forward_mps: 1.0          # [0, 1.5]
+  max_backward_mps: 0.8         # [0, 1.5], the largest -vx
+  max_lateral_mps: 0.6          # [0, 0.6], the largest |vy|
+  max_yaw_rate_radps: 1.0       # [0, 1]
+  acceleration_mps2: 0.5        # rate limit on vx and vy, [0.01, 5]
+  yaw_acceleration_radps2: 1.0  # rate limit on the yaw rate, [0.01, 10]
 
 # External forces on the torso, world frame: |force components| <= 2000 N, duration (0, 5] s.
 # For example: - {t_s: 20.0, force_N: [0.0, 50.0, 0.0], duration_s: 0.1}
@@ -35,6 +45,7 @@ gait:
   late_touchdown_phase: 1.3 # switch without contact at this fraction of T, [1, 2]
   stand_s: 1.0              # balance before stepping, [0, 10]
   step_in_place_s: 2.0      # stepping in place before the command applies, [0, 30]
+  turn_lookahead_steps: 0.5 # turning: plan in the heading of touchdown + this x T, [0, 2]
 
 footstep:
   sagittal: {adapt: true}   # neural regulator on the sagittal footstep

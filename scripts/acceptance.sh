@@ -18,4 +18,8 @@ run paper-velocity paper-velocity.yaml --segment-vx 0.05
 run lateral lateral.yaml --segment-vy 0.05
 run in-place in-place.yaml --max-drift 0.3
 run long-walk long-walk.yaml --no-fall
+run turn turn.yaml --segment-yaw 0.1
+run heading-hold heading-hold.yaml --max-heading-error 0.1 --segment-vx 0.05
+run envelope-ramp envelope-ramp.yaml --segment-vx 0.05 --segment-vy 0.05 --segment-yaw 0.1 \
+  --max-heading-error 0.1
 exit $status

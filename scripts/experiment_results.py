@@ -35,7 +35,15 @@ PAPER = {
                         "(simulation); 0.12 at 80 s -> 0.08 at 276 s on hardware",
     "robustness": "not in the paper; anchor: a Digit simulation study recovered from 15 N*s "
                   "sagittal and 7.5 N*s lateral while stepping",
+    "envelope": "not in the paper (it walks at up to 0.3 m/s, straight); anchors: open "
+                "controllers and learned Digit policies walk -1.0 to 1.5 m/s, 0.5 m/s sideways, "
+                "and turn",
 }
+# Per envelope direction: the measured quantity compared with its command.
+ENVELOPE_AXES = {"forward": "vx", "backward": "vx", "left": "vy", "right": "vy",
+                 "turn-left": "yaw_rate", "turn-right": "yaw_rate",
+                 "turn-left-walking": "yaw_rate", "turn-right-walking": "yaw_rate"}
+ENVELOPE_UNITS = {"vx": "m/s", "vy": "m/s", "yaw_rate": "rad/s"}
 PAPER_ADAPTATION = {"error_on_40s": 0.10, "error_on_240s": 0.06}
 # The anchor of the robustness issue: a Digit simulation study recovered from these while stepping.
 ROBUSTNESS_ANCHOR_NS = {"sagittal": 15.0, "lateral": 7.5}
@@ -404,20 +412,180 @@ def write_robustness_report(exp_dir, manifest, results):
         f.write("\n".join(lines))
 
 
-def main_robustness(exp_dir, manifest):
-    results = {"experiment": "robustness", "description": manifest["description"]}
-    results.update(results_robustness(manifest))
+# `lipwalk experiment envelope`: no logged runs; experiment.json holds every walk of the sweep
+# (its command, whether it fell, and the walk runner's heading-frame means over the last 10 s).
+
+def envelope_error(run, axis):
+    mean = run.get(f"mean_{axis}_mps" if axis != "yaw_rate" else "mean_yaw_rate_radps")
+    cmd = run[f"cmd_{axis}_mps" if axis != "yaw_rate" else "cmd_yaw_rate_radps"]
+    return None if mean is None else mean - cmd
+
+
+def results_envelope(manifest):
+    directions = {}
+    for d in manifest["directions"]:
+        name = d["name"]
+        axis = ENVELOPE_AXES[name]
+        rows = sorted((r for r in manifest["runs"] if r["direction"] == name),
+                      key=lambda r: r["level"])
+        levels = []
+        for r in rows:
+            levels.append({
+                "level": r["level"],
+                "command": {"vx_mps": r["cmd_vx_mps"], "vy_mps": r["cmd_vy_mps"],
+                            "yaw_rate_radps": r["cmd_yaw_rate_radps"]},
+                "fell": r["fell"], "fall_time_s": r["fall_time_s"],
+                "mean": {"vx_mps": r["mean_vx_mps"], "vy_mps": r["mean_vy_mps"],
+                         "yaw_rate_radps": r["mean_yaw_rate_radps"]},
+                "steady_error": envelope_error(r, axis),
+                "steady_error_vx_mps": envelope_error(r, "vx"),
+                "steady_error_vy_mps": envelope_error(r, "vy"),
+            })
+        # The largest level walked with every smaller level walked too.
+        largest = None
+        for row in levels:
+            if row["fell"]:
+                break
+            largest = row
+        first_fall = next((row for row in levels if row["fell"]), None)
+        directions[name] = {
+            "label": d["label"], "axis": axis, "unit": ENVELOPE_UNITS[axis],
+            "largest_walked": None if largest is None else {
+                "level": largest["level"], "command": largest["command"],
+                "steady_error": largest["steady_error"],
+                "steady_error_vx_mps": largest["steady_error_vx_mps"],
+                "steady_error_vy_mps": largest["steady_error_vy_mps"]},
+            "first_fall": None if first_fall is None else {
+                "level": first_fall["level"], "command": first_fall["command"],
+                "fall_time_s": first_fall["fall_time_s"]},
+            "max_abs_steady_error_up_to_largest": max(
+                (abs(row["steady_error"]) for row in levels
+                 if largest and row["level"] <= largest["level"] and
+                 row["steady_error"] is not None), default=None),
+            "levels": levels,
+        }
+    return {"quick": manifest["quick"], "hold_s": manifest["hold_s"],
+            "acceleration_limit_mps2": manifest["acceleration_limit_mps2"],
+            "yaw_acceleration_limit_radps2": manifest["yaw_acceleration_limit_radps2"],
+            "directions": directions}
+
+
+def plot_envelope(results, out_path):
+    try:
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        return f"(the envelope figure was skipped: {e}; install python3-matplotlib)"
+    panels = [("forward / backward", ["forward", "backward"], "vx_mps", "vx (m/s)"),
+              ("left / right", ["left", "right"], "vy_mps", "vy (m/s)"),
+              ("turning in place", ["turn-left", "turn-right"], "yaw_rate_radps",
+               "yaw rate (rad/s)"),
+              ("turning at vx 0.5 m/s", ["turn-left-walking", "turn-right-walking"],
+               "yaw_rate_radps", "yaw rate (rad/s)")]
+    fig, axes = plt.subplots(2, 2, figsize=(10, 8))
+    for ax, (title, names, key, label) in zip(axes.flat, panels):
+        lo, hi = 0.0, 0.0
+        for name in names:
+            rows = results["directions"].get(name, {}).get("levels", [])
+            walked = [r for r in rows if not r["fell"] and r["mean"][key] is not None]
+            fell = [r for r in rows if r["fell"]]
+            ax.plot([r["command"][key] for r in walked], [r["mean"][key] for r in walked], "o-",
+                    color="tab:blue", ms=4)
+            ax.plot([r["command"][key] for r in fell], [0.0] * len(fell), "x", color="tab:red",
+                    ms=8, mew=2)
+            for r in rows:
+                lo, hi = min(lo, r["command"][key]), max(hi, r["command"][key])
+        ax.plot([lo, hi], [lo, hi], ":", color="gray", label="measured = command")
+        ax.plot([], [], "o-", color="tab:blue", label="walked 20 s: mean over the last 10 s")
+        ax.plot([], [], "x", color="tab:red", label="fell (drawn at 0)")
+        ax.set_title(title, fontsize=10)
+        ax.set_xlabel(f"command {label}")
+        ax.set_ylabel(f"measured {label}")
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=7, loc="upper left")
+    fig.suptitle("Speed envelope: each command ramped to at the rate limit, then held", fontsize=11)
+    fig.tight_layout()
+    fig.savefig(out_path, dpi=110)
+    plt.close(fig)
+    return None
+
+
+def write_envelope_report(exp_dir, manifest, results):
+    lines = ["# Experiment envelope", "", manifest["description"], "",
+             f"Reproduce: `lipwalk experiment envelope --out DIR"
+             f"{' --quick' if results['quick'] else ''}` (configs/experiments/envelope.yaml; the "
+             f"results do not depend on --threads). Rate limits: "
+             f"{results['acceleration_limit_mps2']} m/s^2, "
+             f"{results['yaw_acceleration_limit_radps2']} rad/s^2; hold {results['hold_s']} s.",
+             ""]
+    if results["quick"]:
+        lines += ["**Quick version** (`--quick`): one level per direction, held 4 s; a smoke "
+                  "test, not the envelope.", ""]
+    lines += ["| direction | largest command walked (all smaller too) | its steady error | "
+              "first fall |", "|---|---|---|---|"]
+    for name, d in results["directions"].items():
+        largest, fall = d["largest_walked"], d["first_fall"]
+        if largest:
+            cmd = largest["command"]
+            walked = (f"vx {fmt(cmd['vx_mps'], 2)}, vy {fmt(cmd['vy_mps'], 2)}, yaw "
+                      f"{fmt(cmd['yaw_rate_radps'], 2)}")
+            error = f"{fmt(largest['steady_error'])} {d['unit']}"
+        else:
+            walked, error = "none", "-"
+        fell = (f"level {fmt(fall['level'], 2)} at {fmt(fall['fall_time_s'], 1)} s" if fall
+                else "none in the sweep")
+        lines.append(f"| {name} ({md_escape(d['label'])}) | {walked} | {error} | {fell} |")
+    lines += ["", "Steady error: mean over the last 10 s of the hold (heading frame for "
+              "velocities; the base's yaw rate) minus the command.", ""]
+    lines += image(exp_dir, "plots/envelope.png", "measured vs commanded")
+    if results.get("figure_note"):
+        lines += [results["figure_note"], ""]
+    lines += ["## Every walk", "",
+              "Steady errors of the other velocity components are in `results.json`.", "",
+              "| direction | level | fell | steady error |", "|---|---|---|---|"]
+    for name, d in results["directions"].items():
+        for row in d["levels"]:
+            lines.append(f"| {name} | {fmt(row['level'], 2)} | "
+                         f"{'FELL at ' + fmt(row['fall_time_s'], 1) + ' s' if row['fell'] else 'no'}"
+                         f" | {fmt(row['steady_error']) + ' ' + d['unit'] if not row['fell'] else '-'} |")
+    lines += ["", "The numbers are in `results.json`; every walk is in `experiment.json`.", ""]
+    with open(os.path.join(exp_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
+def write_sweep_results(exp_dir, manifest, results, plot, plot_name, write_page):
+    """results.json, the figure (plot(results, path) returns a note if it could not draw) and
+    report.md (write_page(exp_dir, manifest, results)) of a sweep experiment."""
     os.makedirs(os.path.join(exp_dir, "plots"), exist_ok=True)
-    note = plot_robustness(results, os.path.join(exp_dir, "plots", "survival_vs_impulse.png"))
+    note = plot(results, os.path.join(exp_dir, "plots", plot_name))
     if note:
         results["figure_note"] = note
     with open(os.path.join(exp_dir, "results.json"), "w") as f:
         json.dump(results, f, indent=2)
         f.write("\n")
-    write_robustness_report(exp_dir, manifest, results)
+    write_page(exp_dir, manifest, results)
+
+
+def main_robustness(exp_dir, manifest):
+    results = {"experiment": "robustness", "description": manifest["description"]}
+    results.update(results_robustness(manifest))
+    write_sweep_results(exp_dir, manifest, results, plot_robustness, "survival_vs_impulse.png",
+                        write_robustness_report)
     print(json.dumps({k: results[k] for k in ("largest_survived_all_trials_Ns",
                                               "largest_survived_any_trial_Ns",
                                               "failing_cases")}, indent=2))
+    return 0
+
+
+def main_envelope(exp_dir, manifest):
+    results = {"experiment": "envelope", "description": manifest["description"],
+               "paper": PAPER["envelope"]}
+    results.update(results_envelope(manifest))
+    write_sweep_results(exp_dir, manifest, results, plot_envelope, "envelope.png",
+                        write_envelope_report)
+    print(json.dumps({name: d["largest_walked"] for name, d in results["directions"].items()},
+                     indent=2))
     return 0
 
 
@@ -526,9 +694,11 @@ def main(argv):
     if os.path.isfile(manifest_path):
         with open(manifest_path) as f:
             early = json.load(f)
-        if early.get("experiment") == "robustness":
+        sweep = {"robustness": main_robustness, "envelope": main_envelope}.get(
+            early.get("experiment"))
+        if sweep:
             try:
-                return main_robustness(exp_dir, early)
+                return sweep(exp_dir, early)
             except (KeyError, TypeError, ValueError) as e:
                 print(f"experiment_results.py: error: '{manifest_path}' is malformed: {e!r}",
                       file=sys.stderr)

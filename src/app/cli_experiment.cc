@@ -65,6 +65,14 @@ const std::vector<Experiment>& Experiments() {
        {{"regulator-off", "frontal regulator off", {"footstep.frontal.adapt=false"}},
         {"regulator-on", "frontal regulator on", {"footstep.frontal.adapt=true"}}},
        {}},
+      // Not a list of logged walks: dozens of unlogged ones, run by RunEnvelope below.
+      {"envelope",
+       "Speed envelope: forward, backward, left, right, turning in place and turning while "
+       "walking at 0.5 m/s; each command ramped to at the rate limit from stepping in place, "
+       "then held 20 s. Per direction: the largest command walked without a fall (every smaller "
+       "one too) and its steady error (mean over the last 10 s).",
+       {},
+       {}},
       // Not a list of logged walks: hundreds of short ones, run by RunRobustness below.
       {"robustness",
        "Push recovery at 0.3 m/s (torso impulses at random gait phases, sagittal +x/-x and "
@@ -98,8 +106,8 @@ struct ExperimentOptions {
   std::string out_dir;  // empty: out/experiments/NAME
   std::vector<std::string> overrides;
   bool quiet = false;
-  bool quick = false;  // robustness: a few trials only (the ctest's version)
-  int threads = 2;     // robustness: walks in parallel (the results do not depend on it)
+  bool quick = false;  // robustness, envelope: a few walks only (the ctest's version)
+  int threads = 2;     // robustness, envelope: walks in parallel (the results do not depend on it)
 };
 
 // --- `lipwalk experiment robustness` -------------------------------------------------------
@@ -176,12 +184,8 @@ nlohmann::json SafetyJson(const sim::WalkSummary& s) {
   return nlohmann::json::parse(sim::SummaryJson(s))["safety"];
 }
 
-int RunRobustness(const Experiment& experiment, const ExperimentOptions& options) {
-  const fs::path config_dir = fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments";
-  const config::WalkConfig push_config =
-      LoadExperimentConfig(config_dir / "robustness-push.yaml", options.overrides);
-  const config::WalkConfig case_config =
-      LoadExperimentConfig(config_dir / "robustness.yaml", options.overrides);
+// The output folder of a sweep experiment, created, with no old result left in it.
+fs::path PrepareExperimentDir(const Experiment& experiment, const ExperimentOptions& options) {
   const fs::path out_dir = options.out_dir.empty()
                                ? fs::path("out") / "experiments" / experiment.name
                                : fs::path(options.out_dir);
@@ -193,6 +197,38 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
   for (const char* name : {"experiment.json", "results.json", "report.md"}) {
     fs::remove(out_dir / name, error);  // no old result beside a new run
   }
+  return out_dir;
+}
+
+// Writes DIR/experiment.json (renamed into place once complete), then DIR/results.json and
+// DIR/report.md from it. Falls are results of a sweep, not failures: 0 unless a script failed.
+int WriteManifestAndResults(const nlohmann::json& manifest, const fs::path& out_dir, bool quiet) {
+  {
+    std::ofstream file(out_dir / "experiment.json.partial");
+    if (!file) throw RunError("cannot write " + (out_dir / "experiment.json").string());
+    file << manifest.dump(2) << "\n";
+  }
+  fs::rename(out_dir / "experiment.json.partial", out_dir / "experiment.json");
+  const int results_code = RunDataScript("experiment_results.py", {out_dir.string()});
+  if (results_code != 0) {
+    std::cerr << "lipwalk: experiment: computing the results failed (exit " << results_code
+              << ")\n";
+    return results_code;
+  }
+  if (!quiet) {
+    std::cerr << "lipwalk: wrote " << (out_dir / "results.json").string() << " and "
+              << (out_dir / "report.md").string() << "\n";
+  }
+  return 0;
+}
+
+int RunRobustness(const Experiment& experiment, const ExperimentOptions& options) {
+  const fs::path config_dir = fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments";
+  const config::WalkConfig push_config =
+      LoadExperimentConfig(config_dir / "robustness-push.yaml", options.overrides);
+  const config::WalkConfig case_config =
+      LoadExperimentConfig(config_dir / "robustness.yaml", options.overrides);
+  const fs::path out_dir = PrepareExperimentDir(experiment, options);
   const int threads = std::clamp(options.threads, 1, 2);
 
   // Push recovery.
@@ -292,23 +328,121 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
          {"steps", s.steps},
          {"safety", SafetyJson(s)}});
   }
-  {
-    std::ofstream file(out_dir / "experiment.json.partial");
-    if (!file) throw RunError("cannot write " + (out_dir / "experiment.json").string());
-    file << manifest.dump(2) << "\n";
+  return WriteManifestAndResults(manifest, out_dir, options.quiet);
+}
+
+// --- `lipwalk experiment envelope` ---------------------------------------------------------
+
+struct EnvelopeDirection {
+  std::string name;
+  std::string label;
+  config::CommandSegment unit;  // the command per unit of level
+  config::CommandSegment base;  // plus this (turning while walking)
+  std::vector<double> levels;   // increasing
+};
+
+std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
+  auto range = [quick](double first, double step, int count) {
+    std::vector<double> levels;
+    for (int i = 0; i < (quick ? 1 : count); ++i) levels.push_back(first + step * i);
+    return levels;
+  };
+  using Segment = config::CommandSegment;
+  return {
+      {"forward", "vx > 0", Segment{0, 1, 0, 0}, Segment{}, range(0.2, 0.1, 14)},
+      {"backward", "vx < 0", Segment{0, -1, 0, 0}, Segment{}, range(0.2, 0.1, 14)},
+      {"left", "vy > 0", Segment{0, 0, 1, 0}, Segment{}, range(0.1, 0.1, 6)},
+      {"right", "vy < 0", Segment{0, 0, -1, 0}, Segment{}, range(0.1, 0.1, 6)},
+      {"turn-left", "yaw rate > 0 in place", Segment{0, 0, 0, 1}, Segment{}, range(0.25, 0.25, 4)},
+      {"turn-right", "yaw rate < 0 in place", Segment{0, 0, 0, -1}, Segment{},
+       range(0.25, 0.25, 4)},
+      {"turn-left-walking", "yaw rate > 0 at vx 0.5", Segment{0, 0, 0, 1},
+       Segment{0, 0.5, 0, 0}, range(0.25, 0.25, 4)},
+      {"turn-right-walking", "yaw rate < 0 at vx 0.5", Segment{0, 0, 0, -1},
+       Segment{0, 0.5, 0, 0}, range(0.25, 0.25, 4)},
+  };
+}
+
+int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) {
+  const fs::path config_dir = fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments";
+  const config::WalkConfig base_config =
+      LoadExperimentConfig(config_dir / "envelope.yaml", options.overrides);
+  const fs::path out_dir = PrepareExperimentDir(experiment, options);
+  const double hold_s = options.quick ? 4.0 : 20.0;
+  const double start_s = base_config.gait.stand_s + base_config.gait.step_in_place_s;
+
+  struct EnvelopeRun {
+    const EnvelopeDirection* direction;
+    double level;
+    config::CommandSegment command;
+  };
+  const std::vector<EnvelopeDirection> directions = EnvelopeDirections(options.quick);
+  std::vector<EnvelopeRun> runs;
+  std::vector<sim::WalkJob> jobs;
+  for (const EnvelopeDirection& direction : directions) {
+    for (double level : direction.levels) {
+      config::CommandSegment command;
+      command.t_s = start_s;
+      command.vx_mps = direction.base.vx_mps + level * direction.unit.vx_mps;
+      command.vy_mps = direction.base.vy_mps + level * direction.unit.vy_mps;
+      command.yaw_rate_radps = direction.base.yaw_rate_radps + level * direction.unit.yaw_rate_radps;
+      config::WalkConfig walk_config = base_config;
+      walk_config.command = {config::CommandSegment{}, command};
+      const double ramp_s =
+          std::max({std::abs(command.vx_mps) / walk_config.envelope.acceleration_mps2,
+                    std::abs(command.vy_mps) / walk_config.envelope.acceleration_mps2,
+                    std::abs(command.yaw_rate_radps) / walk_config.envelope.yaw_acceleration_radps2});
+      walk_config.sim.duration_s = start_s + ramp_s + hold_s;
+      walk_config.sim.stop_at_end_s = 0.0;
+      config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
+      jobs.push_back({ToScenario(walk_config), ToWalkingSettings(walk_config)});
+      runs.push_back({&direction, level, command});
+    }
   }
-  fs::rename(out_dir / "experiment.json.partial", out_dir / "experiment.json");
-  const int results_code = RunDataScript("experiment_results.py", {out_dir.string()});
-  if (results_code != 0) {
-    std::cerr << "lipwalk: experiment: computing the results failed (exit " << results_code
-              << ")\n";
-    return results_code;
-  }
+  const int threads = std::clamp(options.threads, 1, 2);
   if (!options.quiet) {
-    std::cerr << "lipwalk: wrote " << (out_dir / "results.json").string() << " and "
-              << (out_dir / "report.md").string() << "\n";
+    std::cerr << "lipwalk: experiment envelope: " << jobs.size() << " walks on " << threads
+              << " thread(s)" << (options.quick ? " (--quick)" : "") << "\n";
   }
-  return 0;  // falls are results here, not failures
+  const std::vector<sim::WalkOutcome> outcomes = sim::RunWalks(jobs, threads, !options.quiet);
+
+  nlohmann::json manifest;
+  manifest["experiment"] = experiment.name;
+  manifest["description"] = experiment.description;
+  manifest["configs"] = {"configs/experiments/envelope.yaml"};
+  manifest["overrides"] = options.overrides;
+  manifest["quick"] = options.quick;
+  manifest["hold_s"] = hold_s;
+  manifest["acceleration_limit_mps2"] = base_config.envelope.acceleration_mps2;
+  manifest["yaw_acceleration_limit_radps2"] = base_config.envelope.yaw_acceleration_radps2;
+  manifest["directions"] = nlohmann::json::array();
+  for (const EnvelopeDirection& direction : directions) {
+    manifest["directions"].push_back({{"name", direction.name}, {"label", direction.label}});
+  }
+  manifest["runs"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const sim::WalkSummary& s = outcomes[k].summary;
+    const sim::SegmentResult& segment = s.segments.back();
+    auto if_complete = [&segment](double value) {
+      return segment.complete ? nlohmann::json(value) : nlohmann::json();
+    };
+    manifest["runs"].push_back(
+        {{"direction", runs[k].direction->name},
+         {"level", runs[k].level},
+         {"cmd_vx_mps", runs[k].command.vx_mps},
+         {"cmd_vy_mps", runs[k].command.vy_mps},
+         {"cmd_yaw_rate_radps", runs[k].command.yaw_rate_radps},
+         {"duration_s", jobs[k].scenario.duration_s},
+         {"fell", s.fell},
+         {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},
+         {"window_s", {segment.window_start_s, segment.t_end_s}},
+         {"mean_vx_mps", if_complete(segment.mean_vx_mps)},
+         {"mean_vy_mps", if_complete(segment.mean_vy_mps)},
+         {"mean_yaw_rate_radps", if_complete(segment.mean_yaw_rate_radps)},
+         {"steps", s.steps},
+         {"safety", SafetyJson(s)}});
+  }
+  return WriteManifestAndResults(manifest, out_dir, options.quiet);
 }
 
 // One walk, written like `lipwalk walk --out run_dir`. Returns its summary.
@@ -342,7 +476,10 @@ sim::WalkSummary RunOne(const fs::path& config_path, const RunSpec& run,
 int RunExperimentCommand(const ExperimentOptions& options) {
   const Experiment& experiment = FindExperiment(options.name);
   if (experiment.name == "robustness") return RunRobustness(experiment, options);
-  if (options.quick) throw InputError("experiment: --quick is only for 'robustness'");
+  if (experiment.name == "envelope") return RunEnvelope(experiment, options);
+  if (options.quick) {
+    throw InputError("experiment: --quick is only for 'robustness' and 'envelope'");
+  }
   const fs::path config_path =
       fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments" / (experiment.name + ".yaml");
   if (!fs::is_regular_file(config_path)) {
@@ -430,9 +567,10 @@ void RegisterExperimentCommand(CLI::App& app) {
                       "override one configuration key in every run (repeatable)");
   command->add_flag("--quiet", options->quiet, "no progress lines");
   command->add_flag("--quick", options->quick,
-                    "robustness only: a short version (1 trial at 5 and 30 N*s, 12 s cases)");
+                    "robustness and envelope only: a short version (robustness: 1 trial at 5 and "
+                    "30 N*s, 12 s cases; envelope: the first level of each direction, held 4 s)");
   command->add_option("--threads", options->threads,
-                      "robustness only: walks in parallel, 1 or 2 (default 2; the results do not "
+                      "robustness and envelope: walks in parallel, 1 or 2 (default 2; the results do not "
                       "depend on it)")
       ->check(CLI::Range(1, 2));
   command->callback([options]() {

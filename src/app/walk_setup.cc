@@ -39,6 +39,7 @@ control::WalkingSettings ToWalkingSettings(const config::WalkConfig& config) {
   s.late_touchdown_phase = gait.late_touchdown_phase;
   s.stand_s = gait.stand_s;
   s.step_in_place_s = gait.step_in_place_s;
+  s.turn_lookahead_steps = gait.turn_lookahead_steps;
 
   const config::EnvelopeConfig& envelope = config.envelope;
   s.envelope.max_forward_mps = envelope.max_forward_mps;

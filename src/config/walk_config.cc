@@ -101,6 +101,8 @@ const Schema<GaitConfig>& SchemaOf() {
       Number("stand_s", &S::stand_s, Closed(0.0, 10.0), "balance before stepping"),
       Number("step_in_place_s", &S::step_in_place_s, Closed(0.0, 30.0),
              "stepping in place before the command"),
+      Number("turn_lookahead_steps", &S::turn_lookahead_steps, Closed(0.0, 2.0),
+             "turning: steps planned in the heading of touchdown + this x T"),
   }};
   return schema;
 }

@@ -53,16 +53,17 @@ struct GaitConfig {
   double late_touchdown_phase = 1.3;   // switch without contact at this fraction of T
   double stand_s = 1.0;                // balance before stepping
   double step_in_place_s = 2.0;        // stepping in place before the command applies
+  double turn_lookahead_steps = 0.5;   // turning: plan in the heading of touchdown + this x T
 };
 
 // Whether the neural regulator corrects the footstep on one plane.
 // The controller's command envelope: commands beyond it are clamped (with a warning, counted),
 // changes are rate limited.
 struct EnvelopeConfig {
-  double max_forward_mps = 0.4;
-  double max_backward_mps = 0.4;
-  double max_lateral_mps = 0.2;
-  double max_yaw_rate_radps = 0.5;
+  double max_forward_mps = 1.0;
+  double max_backward_mps = 0.8;
+  double max_lateral_mps = 0.6;
+  double max_yaw_rate_radps = 1.0;
   double acceleration_mps2 = 0.5;        // rate limit on vx and vy
   double yaw_acceleration_radps2 = 1.0;  // rate limit on the yaw rate
 };

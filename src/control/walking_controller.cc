@@ -300,8 +300,12 @@ void WalkingController::PlanStep() {
   const lip::Side lip_stance = ToLipSide(stance);
   const Eigen::Vector3d stance_W = kinematics_.site_pose(model_->sole_site(stance)).position_W;
   telemetry_.stance_foot_W = stance_W;
-  // The LIP planes are those of the heading frame H: sagittal along the heading, frontal across.
-  const Eigen::Matrix2d R_WH = HeadingRotation(telemetry_.heading_rad);
+  // The LIP planes are those of the heading frame H: sagittal along the heading, frontal across,
+  // at the heading of the step being planned (see WalkingSettings::turn_lookahead_steps).
+  const double lookahead_s = std::max(0.0, settings_.step_time_s - telemetry_.time_in_step_s) +
+                             settings_.turn_lookahead_steps * settings_.step_time_s;
+  const Eigen::Matrix2d R_WH = HeadingRotation(
+      telemetry_.heading_rad + telemetry_.command_applied.yaw_rate_radps * lookahead_s);
   const Eigen::Vector2d com_rel =
       R_WH.transpose() * (kinematics_.com_position_W() - stance_W).head<2>();
   const Eigen::Vector2d velocity = R_WH.transpose() * LipVelocity();

@@ -44,12 +44,16 @@ enum class ReferenceIntegration {
 // The command envelope: a command outside it (or not finite: taken as 0) is clamped to it
 // before the rate limit, and every tick that needed the clamp is counted
 // (ControllerTelemetry::command_clamps); the walk runner prints one warning line per run.
-// The defaults are what `lipwalk experiment envelope` walked for 20 s (README, "Envelope").
+// The defaults are the largest commands `lipwalk experiment envelope` walked for 20 s, each
+// ramped to at these rate limits from stepping in place, with every smaller command walked too
+// (README, "Speed envelope"): forward 1.0 (1.1 fell), backward 0.8 (0.9 fell), sideways 0.6 and
+// yaw rate 1.0 (the largest tried), also 1.0 rad/s while walking at 0.5 m/s. Combinations beyond
+// those (say vx 1.0 with vy 0.6) were not swept.
 struct CommandEnvelope {
-  double max_forward_mps = 0.4;
-  double max_backward_mps = 0.4;   // |vx| for vx < 0
-  double max_lateral_mps = 0.2;    // |vy|
-  double max_yaw_rate_radps = 0.5;
+  double max_forward_mps = 1.0;
+  double max_backward_mps = 0.8;   // |vx| for vx < 0
+  double max_lateral_mps = 0.6;    // |vy|
+  double max_yaw_rate_radps = 1.0;
   double acceleration_limit_mps2 = 0.5;      // rate limit on vx and vy
   double yaw_acceleration_limit_radps2 = 1.0;
 };
@@ -81,6 +85,14 @@ struct WalkingSettings {
   double swing_horizontal_finish_phase = 0.85;
   double stand_s = 1.0;
   double step_in_place_s = 2.0;
+  // While turning, the step is planned (LIP state, targets, placement) in the heading frame of
+  // touchdown plus this many steps: the CoM velocity keeps its world direction through a stance
+  // while the heading turns by yaw_rate * T, so a step planned in the heading of the moment
+  // leaves a lateral velocity error of about -v sin(yaw_rate T) every step. Half a step past
+  // touchdown is the mean heading of the next stance. Measured at vx 0.5, 1 rad/s (mean vy in the
+  // heading frame over 10 s): the heading now -0.131 m/s, at touchdown (0) -0.099, 0.5 -0.023,
+  // 1.0 +0.052.
+  double turn_lookahead_steps = 0.5;
   CommandEnvelope envelope;
   // Footstep control.
   // Sagittal adaptation on by default: the template alone (with the defaults below) walks at

@@ -70,6 +70,8 @@ void CorruptMeasurement(long fault_tick, control::Measurement* m) {
 struct Sample {
   double t_s;
   Eigen::Vector2d base_xy;
+  double heading_rad;   // the controller's commanded heading
+  double base_yaw_rad;  // unwrapped
 };
 
 }  // namespace
@@ -275,7 +277,16 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     const Eigen::Vector2d base_xy(d.qpos[0], d.qpos[1]);
     summary.max_horizontal_drift_m =
         std::max(summary.max_horizontal_drift_m, (base_xy - summary.start_xy_m).norm());
-    if (tick % 10 == 0) samples.push_back(Sample{d.time, base_xy});
+    if (tick % 10 == 0) {
+      const double yaw = robot::YawOf(
+          Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]).toRotationMatrix());
+      double unwrapped = yaw;
+      if (!samples.empty()) {
+        const double previous = samples.back().base_yaw_rad;
+        unwrapped = previous + std::remainder(yaw - previous, 2.0 * EIGEN_PI);
+      }
+      samples.push_back(Sample{d.time, base_xy, telemetry.heading_rad, unwrapped});
+    }
 
     // Fall detection, then the fail-safe: damping only, for a moment, then stop.
     const Eigen::Quaterniond orientation(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
@@ -360,11 +371,10 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
 
   // Per command segment: mean velocity over its last 10 s (or second half), from displacement.
   const double end_s = summary.fell ? summary.fall_time_s : summary.duration_s;
-  auto position_at = [&samples](double t_s) {
-    for (const Sample& sample : samples) {
-      if (sample.t_s >= t_s) return sample.base_xy;
-    }
-    return samples.back().base_xy;
+  auto index_at = [&samples](double t_s) {
+    std::size_t i = 0;
+    while (i + 1 < samples.size() && samples[i].t_s < t_s) ++i;
+    return i;
   };
   for (std::size_t i = 0; i < scenario.command.size(); ++i) {
     SegmentResult result;
@@ -376,17 +386,29 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     if (result.t_start_s >= walk_end_s) break;
     result.cmd_vx_mps = scenario.command[i].vx_mps;
     result.cmd_vy_mps = scenario.command[i].vy_mps;
+    result.cmd_yaw_rate_radps = scenario.command[i].yaw_rate_radps;
     const double length = result.t_end_s - result.t_start_s;
     result.window_start_s = result.t_end_s - std::min(10.0, 0.5 * length);
     result.complete = !samples.empty() && end_s >= result.t_end_s - 1e-6;
     if (result.complete) {
-      const Eigen::Vector2d displacement =
-          position_at(result.t_end_s - 1e-3) - position_at(result.window_start_s);
-      const double window = result.t_end_s - 1e-3 - result.window_start_s;
-      result.mean_vx_mps = displacement.x() / window;
-      result.mean_vy_mps = displacement.y() / window;
+      const std::size_t first = index_at(result.window_start_s);
+      const std::size_t last = index_at(result.t_end_s - 1e-3);
+      Eigen::Vector2d displacement_H = Eigen::Vector2d::Zero();
+      for (std::size_t k = first; k < last; ++k) {
+        const Eigen::Matrix2d R_HW =
+            Eigen::Rotation2Dd(-samples[k].heading_rad).toRotationMatrix();
+        displacement_H += R_HW * (samples[k + 1].base_xy - samples[k].base_xy);
+      }
+      const double window = samples[last].t_s - samples[first].t_s;
+      if (window > 0.0) {
+        result.mean_vx_mps = displacement_H.x() / window;
+        result.mean_vy_mps = displacement_H.y() / window;
+        result.mean_yaw_rate_radps =
+            (samples[last].base_yaw_rad - samples[first].base_yaw_rad) / window;
+      }
       result.error_vx_mps = result.mean_vx_mps - result.cmd_vx_mps;
       result.error_vy_mps = result.mean_vy_mps - result.cmd_vy_mps;
+      result.error_yaw_rate_radps = result.mean_yaw_rate_radps - result.cmd_yaw_rate_radps;
     }
     summary.segments.push_back(result);
   }
@@ -423,12 +445,15 @@ std::string SummaryJson(const WalkSummary& summary) {
                         {"t_end_s", s.t_end_s},
                         {"cmd_vx_mps", s.cmd_vx_mps},
                         {"cmd_vy_mps", s.cmd_vy_mps},
+                        {"cmd_yaw_rate_radps", s.cmd_yaw_rate_radps},
                         {"window_start_s", s.window_start_s},
                         {"complete", s.complete},
                         {"mean_vx_mps", s.complete ? nlohmann::json(s.mean_vx_mps) : nlohmann::json()},
                         {"mean_vy_mps", s.complete ? nlohmann::json(s.mean_vy_mps) : nlohmann::json()},
                         {"error_vx_mps", s.complete ? nlohmann::json(s.error_vx_mps) : nlohmann::json()},
-                        {"error_vy_mps", s.complete ? nlohmann::json(s.error_vy_mps) : nlohmann::json()}});
+                        {"error_vy_mps", s.complete ? nlohmann::json(s.error_vy_mps) : nlohmann::json()},
+                        {"mean_yaw_rate_radps", s.complete ? nlohmann::json(s.mean_yaw_rate_radps) : nlohmann::json()},
+                        {"error_yaw_rate_radps", s.complete ? nlohmann::json(s.error_yaw_rate_radps) : nlohmann::json()}});
   }
   json["segments"] = segments;
   const control::ControllerTelemetry& c = summary.counters;

@@ -95,13 +95,18 @@ struct SegmentResult {
   double t_end_s = 0.0;
   double cmd_vx_mps = 0.0;
   double cmd_vy_mps = 0.0;
+  double cmd_yaw_rate_radps = 0.0;
   // Mean base velocity over the window [window_start_s, t_end_s]: the segment's last 10 s, or its
-  // second half if it is shorter. Measured as displacement over time.
+  // second half if it is shorter. Measured as displacement over time, in the heading frame (the
+  // base's displacement every 10 ms rotated by the controller's heading then; with no turning
+  // that is the world frame), and the mean yaw rate of the base (its unwrapped yaw's change).
   double window_start_s = 0.0;
   double mean_vx_mps = 0.0;
   double mean_vy_mps = 0.0;
+  double mean_yaw_rate_radps = 0.0;
   double error_vx_mps = 0.0;
   double error_vy_mps = 0.0;
+  double error_yaw_rate_radps = 0.0;
   bool complete = false;  // false when the run ended (fell) before the window did
 };
 

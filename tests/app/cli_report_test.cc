@@ -4,6 +4,7 @@
 
 #include "../common/run_command.h"
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -98,6 +99,44 @@ TEST(ExperimentCommand, UnknownNameFailsListingTheNames) {
        {"paper-velocity", "paper-lateral", "paper-periodicity", "paper-adaptation"}) {
     EXPECT_NE(run.err.find(name), std::string::npos) << name << "\n" << run.err;
   }
+}
+
+// The envelope sweep in its quick form: one command per direction, the results of every
+// direction in results.json, and the same numbers whether the walks ran on one thread or two.
+TEST(ExperimentCommand, EnvelopeQuickWritesEveryDirectionIndependentlyOfThreads) {
+  const fs::path one = TempDir("envelope_1");
+  const fs::path two = TempDir("envelope_2");
+  const Outcome a =
+      RunLipwalk("experiment envelope --quick --threads 1 --quiet --out " + one.string());
+  ASSERT_EQ(a.exit_code, 0) << a.err;
+  const Outcome b =
+      RunLipwalk("experiment envelope --quick --threads 2 --quiet --out " + two.string());
+  ASSERT_EQ(b.exit_code, 0) << b.err;
+  auto load = [](const fs::path& path) {
+    std::ifstream file(path);
+    return nlohmann::json::parse(file);
+  };
+  const nlohmann::json results = load(one / "results.json");
+  ASSERT_TRUE(results.contains("directions"));
+  for (const char* direction : {"forward", "backward", "left", "right", "turn-left", "turn-right",
+                                "turn-left-walking", "turn-right-walking"}) {
+    ASSERT_TRUE(results["directions"].contains(direction)) << direction;
+    const nlohmann::json& d = results["directions"][direction];
+    ASSERT_EQ(d["levels"].size(), 1u) << direction;
+    // The first level of every direction is an easy walk: it must not fall.
+    EXPECT_FALSE(d["largest_walked"].is_null()) << direction;
+  }
+  EXPECT_EQ(load(one / "experiment.json")["runs"].size(), 8u);
+  nlohmann::json runs_one = load(one / "experiment.json")["runs"];
+  nlohmann::json runs_two = load(two / "experiment.json")["runs"];
+  for (nlohmann::json* runs : {&runs_one, &runs_two}) {
+    for (nlohmann::json& run : *runs) run["safety"].erase("max_tick_ms");  // wall clock
+    for (nlohmann::json& run : *runs) run["safety"].erase("tick_overruns");
+  }
+  EXPECT_EQ(runs_one, runs_two);
+  EXPECT_TRUE(fs::is_regular_file(one / "report.md"));
+  fs::remove_all(one);
+  fs::remove_all(two);
 }
 
 }  // namespace

@@ -39,6 +39,7 @@ TEST(WalkSetupTest, ConfigDefaultsAreTheControllerDefaults) {
   EXPECT_EQ(from_config.late_touchdown_phase, defaults.late_touchdown_phase);
   EXPECT_EQ(from_config.stand_s, defaults.stand_s);
   EXPECT_EQ(from_config.step_in_place_s, defaults.step_in_place_s);
+  EXPECT_EQ(from_config.turn_lookahead_steps, defaults.turn_lookahead_steps);
   EXPECT_EQ(from_config.adapt_sagittal, defaults.adapt_sagittal);
   EXPECT_EQ(from_config.adapt_frontal, defaults.adapt_frontal);
   EXPECT_EQ(from_config.velocity_source, defaults.velocity_source);

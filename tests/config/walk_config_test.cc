@@ -245,7 +245,7 @@ TEST(WalkConfigKeys, ListsEveryKeyOnceWithItsDefault) {
     ApplyOverride(config, key.path + "=" + key.default_value, "--set");
     EXPECT_EQ(config, WalkConfig{}) << key.path;
   }
-  EXPECT_EQ(keys.size(), 6u + 6u + 2u + 10u + 8u + 4u + 17u + 13u);
+  EXPECT_EQ(keys.size(), 6u + 6u + 2u + 11u + 8u + 4u + 17u + 13u);
   EXPECT_EQ(paths.count("gait.step_time_s"), 1u);
   EXPECT_EQ(paths.count("pd.hip_roll.kp"), 1u);
   EXPECT_EQ(paths.count("footstep.frontal.adapt"), 1u);
@@ -510,7 +510,7 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
             "--set: gait.step_tme_s: unknown key (did you mean step_time_s?); the keys of gait "
             "are: step_time_s, step_width_m, com_height_m, swing_clearance_m, landing_depth_m, "
             "touchdown_min_phase, swing_horizontal_finish_phase, late_touchdown_phase, stand_s, "
-            "step_in_place_s");
+            "step_in_place_s, turn_lookahead_steps");
   EXPECT_EQ(error("sim.duration_s=abc"),
             "--set: sim.duration_s: expected a number, got \"abc\"");
   EXPECT_EQ(error("sim.duration_s=0"), "--set: sim.duration_s: 0 is out of range (0, 3600]");

@@ -18,7 +18,9 @@ namespace lipwalk::sim {
 namespace {
 
 using testing::ReadFile;
+using testing::ReadLogColumns;
 using testing::TempDir;
+using testing::Unwrapped;
 
 WalkScenario Scenario(double duration_s, double vx_mps, double vy_mps) {
   WalkScenario scenario;
@@ -105,12 +107,6 @@ TEST(WalkRunnerTest, AFallIsDetectedAndTheRunStopsInDampingMode) {
   EXPECT_FALSE(summary.segments.back().complete);
 }
 
-}  // namespace
-}  // namespace lipwalk::sim
-
-namespace lipwalk::sim {
-namespace {
-
 TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
   WalkScenario scenario = Scenario(14.0, 0.2, 0.0);
   scenario.stop_at_end_s = 5.0;  // walk 6 s at 0.2 m/s, then stop
@@ -142,12 +138,6 @@ TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
   std::filesystem::remove_all(dir);
 }
 
-}  // namespace
-}  // namespace lipwalk::sim
-
-namespace lipwalk::sim {
-namespace {
-
 // Issue acceptance, shortened: 0.3 rad/s at 0.3 m/s turns the heading by the integral of the
 // command (within 10 %), without a fall.
 TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
@@ -159,38 +149,85 @@ TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
   const WalkSummary summary = RunWalk(scenario, {}, options);
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
   // Unwrapped base yaw from the log, between the command's start and the end.
-  std::ifstream log(dir / "log.csv");
-  std::string line;
-  std::getline(log, line);
-  int yaw_column = 0;
-  {
-    std::stringstream header(line);
-    for (std::string name; std::getline(header, name, ','); ++yaw_column) {
-      if (name == "base_yaw") break;
-    }
-  }
-  double unwrapped = 0.0;
-  double previous = 0.0;
-  double at_start = 0.0;
-  bool started = false;
-  while (std::getline(log, line)) {
-    std::stringstream row(line);
-    std::string cell;
-    std::vector<std::string> cells;
-    while (std::getline(row, cell, ',')) cells.push_back(cell);
-    const double t = std::stod(cells[0]);
-    const double yaw = std::stod(cells[yaw_column]);
-    unwrapped += std::remainder(yaw - previous, 2.0 * M_PI);
-    previous = yaw;
-    if (!started && t >= 3.0) {
-      at_start = unwrapped;
-      started = true;
-    }
-  }
+  const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_yaw"});
+  const std::vector<double>& t = log.at("t");
+  const std::vector<double> yaw = Unwrapped(log.at("base_yaw"));
+  const std::size_t start = std::lower_bound(t.begin(), t.end(), 3.0) - t.begin();
+  ASSERT_LT(start, t.size());
   const double commanded = 0.3 * (scenario.duration_s - 3.0);
-  EXPECT_NEAR(unwrapped - at_start, commanded, 0.1 * commanded);
+  EXPECT_NEAR(yaw.back() - yaw[start], commanded, 0.1 * commanded);
   std::filesystem::remove_all(dir);
 }
+
+// Issue acceptance, shortened (scripts/acceptance.sh holds 0.5 m/s for 5 minutes): with no yaw
+// command the base keeps the commanded heading. The torso yaws back and forth every step, so the
+// heading is the mean over whole strides (5 s windows, about 8 strides).
+TEST(WalkRunnerTest, HoldsItsHeadingWalkingAtHalfAMetrePerSecond) {
+  const std::filesystem::path dir = TempDir("heading");
+  RunOptions options;
+  options.out_dir = dir.string();
+  const WalkSummary summary = RunWalk(Scenario(35.0, 0.5, 0.0), {}, options);
+  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
+  const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_yaw", "heading"});
+  const std::vector<double>& t = log.at("t");
+  const std::vector<double> yaw = Unwrapped(log.at("base_yaw"));
+  double worst_rad = 0.0;
+  std::size_t windows = 0;
+  for (double window_start_s = 5.0; window_start_s + 5.0 <= 35.0; window_start_s += 5.0) {
+    double sum = 0.0;
+    int count = 0;
+    for (std::size_t i = 0; i < t.size(); ++i) {
+      if (t[i] < window_start_s || t[i] >= window_start_s + 5.0) continue;
+      sum += yaw[i] - log.at("heading")[i];
+      ++count;
+    }
+    ASSERT_GT(count, 0);
+    worst_rad = std::max(worst_rad, std::abs(sum / count));
+    ++windows;
+  }
+  EXPECT_EQ(windows, 6u);
+  EXPECT_LT(worst_rad, 0.05);
+  std::filesystem::remove_all(dir);
+}
+
+// The envelope (issue acceptance, shortened: scripts/acceptance.sh walks configs/
+// envelope-ramp.yaml): each command reached at the controller's rate limit from stepping in
+// place, then walked; the mean velocity over the last 6 s (the runner's, in the heading frame)
+// within 0.05 m/s of the command, and the yaw rate within 10 %.
+struct EnvelopeCase {
+  const char* name;
+  double vx_mps;
+  double vy_mps;
+  double yaw_rate_radps;
+};
+
+class EnvelopeTest : public ::testing::TestWithParam<EnvelopeCase> {};
+
+TEST_P(EnvelopeTest, WalksTheCommand) {
+  const EnvelopeCase& c = GetParam();
+  WalkScenario scenario = Scenario(17.0, c.vx_mps, c.vy_mps);
+  scenario.command.back().yaw_rate_radps = c.yaw_rate_radps;
+  const WalkSummary summary = RunWalk(scenario, {}, {});
+  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
+  const SegmentResult& walking = summary.segments.back();
+  ASSERT_TRUE(walking.complete);
+  ASSERT_EQ(walking.window_start_s, 10.0);  // the command is reached by 3 + 1.0 / 0.5 = 5 s
+  EXPECT_NEAR(walking.mean_vx_mps, c.vx_mps, 0.05);
+  EXPECT_NEAR(walking.mean_vy_mps, c.vy_mps, 0.05);
+  EXPECT_NEAR(walking.mean_yaw_rate_radps, c.yaw_rate_radps,
+              std::max(0.02, 0.1 * std::abs(c.yaw_rate_radps)));
+  EXPECT_EQ(summary.counters.command_clamps, 0);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Commands, EnvelopeTest,
+    ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0},
+                      EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
+                      EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
+                      EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
+                      EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
+                      EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
+    [](const ::testing::TestParamInfo<EnvelopeCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace lipwalk::sim
