@@ -344,7 +344,9 @@ struct EnvelopeDirection {
 std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
   auto range = [quick](double first, double step, int count) {
     std::vector<double> levels;
-    for (int i = 0; i < (quick ? 1 : count); ++i) levels.push_back(first + step * i);
+    for (int i = 0; i < (quick ? 1 : count); ++i) {
+      levels.push_back(std::round((first + step * i) * 1000.0) / 1000.0);  // 0.9, not 0.90000001
+    }
     return levels;
   };
   using Segment = config::CommandSegment;

@@ -190,6 +190,37 @@ TEST(WalkRunnerTest, HoldsItsHeadingWalkingAtHalfAMetrePerSecond) {
   std::filesystem::remove_all(dir);
 }
 
+// Issue acceptance, shortened (the full paper profile: scripts/acceptance.sh and the note of
+// issue 7): the LQR footstep gain on both planes walks at the commanded speed like deadbeat.
+TEST(WalkRunnerTest, LqrFootstepGainWalksTheCommandedSpeed) {
+  control::WalkingSettings settings;
+  settings.sagittal_gain.kind = lip::StepGainKind::kLqr;
+  settings.frontal_gain.kind = lip::StepGainKind::kLqr;
+  const WalkSummary summary = RunWalk(Scenario(20.0, 0.3, 0.0), settings, {});
+  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
+  const SegmentResult& walking = summary.segments.back();
+  ASSERT_TRUE(walking.complete);
+  EXPECT_NEAR(walking.mean_vx_mps, 0.3, 0.05);
+  EXPECT_NEAR(walking.mean_vy_mps, 0.0, 0.05);
+}
+
+// The template undershoots the commanded speed on the robot (a model mismatch the deadbeat law
+// turns into a persistent error); the sagittal neural regulator removes most of it. Measured over
+// the full paper profile: 0.095 / 0.168 / 0.205 m/s without it for 0.15 / 0.25 / 0.3, with it
+// 0.154 / 0.260 / 0.313.
+TEST(WalkRunnerTest, SagittalAdaptationReducesTheSteadySpeedError) {
+  control::WalkingSettings without;
+  without.adapt_sagittal = false;
+  const WalkSummary adapted = RunWalk(Scenario(20.0, 0.3, 0.0), {}, {});
+  const WalkSummary template_only = RunWalk(Scenario(20.0, 0.3, 0.0), without, {});
+  ASSERT_FALSE(adapted.fell) << "fell at " << adapted.fall_time_s;
+  ASSERT_FALSE(template_only.fell) << "fell at " << template_only.fall_time_s;
+  const double error_adapted = std::abs(adapted.segments.back().error_vx_mps);
+  const double error_template = std::abs(template_only.segments.back().error_vx_mps);
+  EXPECT_LT(error_adapted, 0.5 * error_template)
+      << "adapted " << error_adapted << " m/s, template only " << error_template << " m/s";
+}
+
 // The envelope (issue acceptance, shortened: scripts/acceptance.sh walks configs/
 // envelope-ramp.yaml): each command reached at the controller's rate limit from stepping in
 // place, then walked; the mean velocity over the last 6 s (the runner's, in the heading frame)
