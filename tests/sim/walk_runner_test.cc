@@ -38,22 +38,23 @@ TEST(WalkRunnerTest, StepsInPlaceWithoutFallingOrDrifting) {
   EXPECT_LT(summary.max_horizontal_drift_m, 0.3);
 }
 
-TEST(WalkRunnerTest, WalksForwardAtTheCommandedSpeed) {
-  const WalkSummary summary = RunWalk(Scenario(15.0, 0.2, 0.0), {}, {});
+// Walks the scenario without a fall, its last segment's mean velocity within 0.05 m/s of the
+// command.
+void ExpectWalksTheCommand(const WalkScenario& scenario,
+                           const control::WalkingSettings& settings = {}) {
+  const WalkSummary summary = RunWalk(scenario, settings, {});
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
   const SegmentResult& walking = summary.segments.back();
   ASSERT_TRUE(walking.complete);
-  EXPECT_NEAR(walking.mean_vx_mps, 0.2, 0.05);
-  EXPECT_NEAR(walking.mean_vy_mps, 0.0, 0.05);
+  EXPECT_NEAR(walking.mean_vx_mps, walking.cmd_vx_mps, 0.05);
+  EXPECT_NEAR(walking.mean_vy_mps, walking.cmd_vy_mps, 0.05);
 }
 
-TEST(WalkRunnerTest, WalksSideways) {
-  const WalkSummary summary = RunWalk(Scenario(15.0, 0.0, 0.1), {}, {});
-  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
-  const SegmentResult& walking = summary.segments.back();
-  ASSERT_TRUE(walking.complete);
-  EXPECT_NEAR(walking.mean_vy_mps, 0.1, 0.05);
+TEST(WalkRunnerTest, WalksForwardAtTheCommandedSpeed) {
+  ExpectWalksTheCommand(Scenario(15.0, 0.2, 0.0));
 }
+
+TEST(WalkRunnerTest, WalksSideways) { ExpectWalksTheCommand(Scenario(15.0, 0.0, 0.1)); }
 
 TEST(WalkRunnerTest, SameSeedGivesTheSameLogBitForBit) {
   const std::filesystem::path a = TempDir("det_a");
@@ -196,12 +197,7 @@ TEST(WalkRunnerTest, LqrFootstepGainWalksTheCommandedSpeed) {
   control::WalkingSettings settings;
   settings.sagittal_gain.kind = lip::StepGainKind::kLqr;
   settings.frontal_gain.kind = lip::StepGainKind::kLqr;
-  const WalkSummary summary = RunWalk(Scenario(20.0, 0.3, 0.0), settings, {});
-  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
-  const SegmentResult& walking = summary.segments.back();
-  ASSERT_TRUE(walking.complete);
-  EXPECT_NEAR(walking.mean_vx_mps, 0.3, 0.05);
-  EXPECT_NEAR(walking.mean_vy_mps, 0.0, 0.05);
+  ExpectWalksTheCommand(Scenario(20.0, 0.3, 0.0), settings);
 }
 
 // The template undershoots the commanded speed on the robot (a model mismatch the deadbeat law
