@@ -29,7 +29,7 @@ struct CommandSegment {
   double t_s = 0.0;
   double vx_mps = 0.0;
   double vy_mps = 0.0;          // +y to the left
-  double yaw_rate_radps = 0.0;  // only 0 is accepted until turning is supported
+  double yaw_rate_radps = 0.0;  // about +z, counter-clockwise (a left turn) positive
 };
 
 // A force on the torso, in the world frame, from t_s for duration_s.
