@@ -15,7 +15,7 @@
 #include <tuple>
 #include <vector>
 
-#include "../lip/heap_counter.h"
+#include "../common/heap_counter.h"
 #include "common/error.h"
 #include "lip/lip_model.h"
 #include "lip/template_plant.h"

@@ -9,8 +9,6 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <atomic>
-#include <cerrno>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -28,131 +26,15 @@
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
 
-// ---------------------------------------------------------------------------------------------
-// Heap-allocation counter (same scheme as tests/robot/kinematics_test.cc): C++ operator new is
-// replaced, MuJoCo's mju_malloc is hooked through mju_user_malloc (64-byte aligned blocks, which
-// mj_makeModel relies on), and, outside the sanitizers, malloc and friends are interposed so that
-// Eigen's dynamic allocations are seen too.
-// ---------------------------------------------------------------------------------------------
-namespace {
-std::atomic<long> g_heap_allocations{0};
-void CountAllocation() { g_heap_allocations.fetch_add(1, std::memory_order_relaxed); }
-long HeapAllocations() { return g_heap_allocations.load(std::memory_order_relaxed); }
-
-#if defined(__SANITIZE_ADDRESS__) || defined(__SANITIZE_THREAD__)
-#define LIPWALK_COUNT_MALLOC 0
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(thread_sanitizer) || \
-    __has_feature(memory_sanitizer)
-#define LIPWALK_COUNT_MALLOC 0
-#endif
-#endif
-#if !defined(LIPWALK_COUNT_MALLOC) && defined(__GLIBC__)
-#define LIPWALK_COUNT_MALLOC 1
-#endif
-#if !defined(LIPWALK_COUNT_MALLOC)
-#define LIPWALK_COUNT_MALLOC 0
-#endif
-
-void* AllocateOrThrow(std::size_t size) {
-  CountAllocation();
-  void* memory = std::malloc(size == 0 ? 1 : size);
-  if (memory == nullptr) throw std::bad_alloc();
-  return memory;
-}
-
-void* AllocateAlignedOrThrow(std::size_t size, std::align_val_t alignment) {
-  CountAllocation();
-  void* memory = nullptr;
-  const std::size_t align = std::max(static_cast<std::size_t>(alignment), sizeof(void*));
-  if (::posix_memalign(&memory, align, size == 0 ? 1 : size) != 0) throw std::bad_alloc();
-  return memory;
-}
-
-void* MujocoMalloc(std::size_t size) {
-  CountAllocation();
-  void* memory = nullptr;
-  if (::posix_memalign(&memory, 64, size == 0 ? 64 : size) != 0) return nullptr;
-  return memory;
-}
-void MujocoFree(void* memory) { std::free(memory); }
-
-[[maybe_unused]] const bool g_mujoco_hooked = [] {
-  mju_user_malloc = MujocoMalloc;
-  mju_user_free = MujocoFree;
-  return true;
-}();
-}  // namespace
-
-void* operator new(std::size_t size) { return AllocateOrThrow(size); }
-void* operator new[](std::size_t size) { return AllocateOrThrow(size); }
-void* operator new(std::size_t size, const std::nothrow_t&) noexcept {
-  try {
-    return AllocateOrThrow(size);
-  } catch (const std::bad_alloc&) {
-    return nullptr;
-  }
-}
-void* operator new[](std::size_t size, const std::nothrow_t& tag) noexcept {
-  return operator new(size, tag);
-}
-void* operator new(std::size_t size, std::align_val_t alignment) {
-  return AllocateAlignedOrThrow(size, alignment);
-}
-void* operator new[](std::size_t size, std::align_val_t alignment) {
-  return AllocateAlignedOrThrow(size, alignment);
-}
-void operator delete(void* memory) noexcept { std::free(memory); }
-void operator delete[](void* memory) noexcept { std::free(memory); }
-void operator delete(void* memory, std::size_t) noexcept { std::free(memory); }
-void operator delete[](void* memory, std::size_t) noexcept { std::free(memory); }
-void operator delete(void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
-void operator delete[](void* memory, const std::nothrow_t&) noexcept { std::free(memory); }
-void operator delete(void* memory, std::align_val_t) noexcept { std::free(memory); }
-void operator delete[](void* memory, std::align_val_t) noexcept { std::free(memory); }
-void operator delete(void* memory, std::size_t, std::align_val_t) noexcept { std::free(memory); }
-void operator delete[](void* memory, std::size_t, std::align_val_t) noexcept {
-  std::free(memory);
-}
-
-#if LIPWALK_COUNT_MALLOC
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* memory, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-void __libc_free(void* memory);
-
-void* malloc(std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_calloc(count, size);
-}
-void* realloc(void* memory, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_realloc(memory, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  CountAllocation();
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** memory, std::size_t alignment, std::size_t size) noexcept {
-  CountAllocation();
-  if (alignment < sizeof(void*) || (alignment & (alignment - 1)) != 0) return EINVAL;
-  void* result = __libc_memalign(alignment, size);
-  if (result == nullptr) return ENOMEM;
-  *memory = result;
-  return 0;
-}
-void free(void* memory) noexcept { __libc_free(memory); }
-}  // extern "C"
-#endif
+// The heap-allocation counter: operator new, MuJoCo's mju_malloc and (outside the sanitizers)
+// malloc itself, where Eigen's dynamic matrices allocate. Defined once for this executable here.
+#include "../common/heap_counter.h"
+#include "../common/mujoco_heap_hook.h"
 
 namespace lipwalk::ik {
 namespace {
+
+using test_support::HeapAllocations;
 
 using robot::FramePose;
 using robot::Kinematics;
@@ -567,7 +449,7 @@ TEST(QpIkAllocationTest, TheCounterSeesEveryAllocator) {
   mjData* data = mj_makeData(&Model().mj());
   EXPECT_GE(HeapAllocations() - start, 1) << "MuJoCo's allocations are not counted";
   mj_deleteData(data);
-#if LIPWALK_COUNT_MALLOC
+#if LIPWALK_HEAP_COUNTER_SEES_MALLOC
   const long eigen_start = HeapAllocations();
   Eigen::VectorXd vector = Eigen::VectorXd::Zero(100);
   double* volatile published = vector.data();

@@ -9,7 +9,7 @@
 #include <random>
 #include <vector>
 
-#include "heap_counter.h"
+#include "../common/heap_counter.h"
 #include "lip/lip_model.h"
 #include "lip/template_plant.h"
 

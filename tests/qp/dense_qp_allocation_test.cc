@@ -1,13 +1,12 @@
 // DenseQpSolver::Solve() allocates no heap memory, on every path (cold, warm, each failure).
 //
-// Counting operator new alone would miss Eigen, whose dynamic matrices allocate with malloc: this
-// file interposes the C allocator itself (operator new ends in malloc too), forwarding to glibc's
-// own entry points. It defines malloc, so it must stay the only file of test_qp that does. Under
-// a sanitizer, which interposes malloc itself, the tests skip.
+// Counting operator new alone would miss Eigen, whose dynamic matrices allocate with malloc: the
+// counter of ../common/heap_counter.h interposes the C allocator itself. It defines malloc, so
+// this must stay the only file of test_qp that includes it. Under a sanitizer, which interposes
+// malloc itself, the tests skip.
 
 #include <gtest/gtest.h>
 
-#include <atomic>
 #include <cstddef>
 #include <limits>
 #include <memory>
@@ -15,61 +14,13 @@
 
 #include "qp/dense_qp.h"
 #include "qp_testing.h"
-
-#if defined(__SANITIZE_ADDRESS__)
-#define LIPWALK_QP_NO_MALLOC_COUNTER 1
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer) || __has_feature(memory_sanitizer)
-#define LIPWALK_QP_NO_MALLOC_COUNTER 1
-#endif
-#endif
-#if !defined(__GLIBC__)
-#define LIPWALK_QP_NO_MALLOC_COUNTER 1
-#endif
-
-namespace {
-
-std::atomic<long> g_allocations{0};
-
-}  // namespace
-
-#ifndef LIPWALK_QP_NO_MALLOC_COUNTER
-extern "C" {
-void* __libc_malloc(std::size_t size);
-void* __libc_calloc(std::size_t count, std::size_t size);
-void* __libc_realloc(void* pointer, std::size_t size);
-void* __libc_memalign(std::size_t alignment, std::size_t size);
-
-void* malloc(std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_malloc(size);
-}
-void* calloc(std::size_t count, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_calloc(count, size);
-}
-void* realloc(void* pointer, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_realloc(pointer, size);
-}
-void* memalign(std::size_t alignment, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-void* aligned_alloc(std::size_t alignment, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  return __libc_memalign(alignment, size);
-}
-int posix_memalign(void** pointer, std::size_t alignment, std::size_t size) noexcept {
-  g_allocations.fetch_add(1, std::memory_order_relaxed);
-  *pointer = __libc_memalign(alignment, size);
-  return *pointer == nullptr ? 12 /* ENOMEM */ : 0;
-}
-}
-#endif
+#include "../common/heap_counter.h"
 
 namespace lipwalk::qp {
 namespace {
+
+using test_support::HeapAllocations;
+using test_support::HeapCounter;
 
 using testing::RandomFeasibleProblem;
 using testing::RandomProblemShape;
@@ -79,33 +30,29 @@ void Escape(const void* pointer) { asm volatile("" : : "g"(pointer) : "memory");
 
 long AllocationsDuring(DenseQpSolver& solver, const DenseQpProblem& problem, QpStart start,
                        QpResult* result) {
-  const long before = g_allocations.load();
+  const long before = HeapAllocations();
   *result = solver.Solve(problem, start);
-  return g_allocations.load() - before;
+  return HeapAllocations() - before;
 }
 
 TEST(DenseQpAllocationTest, CounterSeesEigenAndOperatorNew) {
-#ifdef LIPWALK_QP_NO_MALLOC_COUNTER
-  GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
-#endif
-  long before = g_allocations.load();
+  if (!HeapCounter::Available()) GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
+  long before = HeapAllocations();
   {
     Eigen::VectorXd vector(64);
     Escape(vector.data());
   }
-  EXPECT_GT(g_allocations.load() - before, 0);
-  before = g_allocations.load();
+  EXPECT_GT(HeapAllocations() - before, 0);
+  before = HeapAllocations();
   {
     const auto owned = std::make_unique<int>(1);
     Escape(owned.get());
   }
-  EXPECT_GT(g_allocations.load() - before, 0);
+  EXPECT_GT(HeapAllocations() - before, 0);
 }
 
 TEST(DenseQpAllocationTest, SolveAllocatesNothingOnAnyPath) {
-#ifdef LIPWALK_QP_NO_MALLOC_COUNTER
-  GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
-#endif
+  if (!HeapCounter::Available()) GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
   std::mt19937_64 rng(53);
   RandomProblemShape shape;
   shape.num_variables = 32;
