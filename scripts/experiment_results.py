@@ -52,6 +52,19 @@ ADAPTATION_WINDOWS = {"40s": (35.0, 45.0), "240s": (235.0, 245.0)}
 PERIODICITY_WINDOW_S = 20.0
 
 
+def load_pyplot(figure):
+    """(pyplot with the Agg backend, numpy, None), or (None, None, the note that `figure` was
+    skipped) without matplotlib or numpy: the numbers never depend on them."""
+    try:
+        import numpy
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+    except ImportError as e:
+        return None, None, f"(the {figure} figure was skipped: {e}; install python3-matplotlib)"
+    return plt, numpy, None
+
+
 def md_escape(text):
     return text.replace("|", "\\|")
 
@@ -224,13 +237,9 @@ def results_adaptation(runs):
 # The adaptation figure (optional: needs matplotlib).
 
 def plot_adaptation(runs, out_path):
-    try:
-        import numpy as np
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        return f"(the comparison figure was skipped: {e}; install python3-matplotlib)"
+    plt, np, note = load_pyplot("comparison")
+    if note:
+        return note
     fig, ax = plt.subplots(figsize=(11, 5))
     for name, color in (("regulator-off", "tab:red"), ("regulator-on", "tab:blue")):
         log = runs[name]["log"]
@@ -255,9 +264,7 @@ def plot_adaptation(runs, out_path):
     ax.set_ylabel("||e|| (m, m/s)")
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
+    report.save_figure(plt, fig, out_path)
     return None
 
 
@@ -314,12 +321,9 @@ def results_robustness(manifest):
 
 
 def plot_robustness(results, out_path):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        return f"(the survival figure was skipped: {e}; install python3-matplotlib)"
+    plt, _, note = load_pyplot("survival")
+    if note:
+        return note
     fig, ax = plt.subplots(figsize=(8, 4.5))
     styles = {"+x": ("tab:blue", "o"), "-x": ("tab:green", "s"), "+y": ("tab:red", "^"),
               "-y": ("tab:orange", "v")}
@@ -339,9 +343,7 @@ def plot_robustness(results, out_path):
     ax.set_ylim(-5, 105)
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
+    report.save_figure(plt, fig, out_path)
     return None
 
 
@@ -471,12 +473,9 @@ def results_envelope(manifest):
 
 
 def plot_envelope(results, out_path):
-    try:
-        import matplotlib
-        matplotlib.use("Agg")
-        import matplotlib.pyplot as plt
-    except ImportError as e:
-        return f"(the envelope figure was skipped: {e}; install python3-matplotlib)"
+    plt, _, note = load_pyplot("envelope")
+    if note:
+        return note
     panels = [("forward / backward", ["forward", "backward"], "vx_mps", "vx (m/s)"),
               ("left / right", ["left", "right"], "vy_mps", "vy (m/s)"),
               ("turning in place", ["turn-left", "turn-right"], "yaw_rate_radps",
@@ -505,9 +504,7 @@ def plot_envelope(results, out_path):
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper left")
     fig.suptitle("Speed envelope: each command ramped to at the rate limit, then held", fontsize=11)
-    fig.tight_layout()
-    fig.savefig(out_path, dpi=110)
-    plt.close(fig)
+    report.save_figure(plt, fig, out_path)
     return None
 
 

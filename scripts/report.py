@@ -172,9 +172,7 @@ def plot_velocity(plt, np, log, events, out):
         ax.legend(loc="best", fontsize=8)
     axes[0].set_title("Commanded vs measured velocity (forward vx, lateral vy; +y left)")
     axes[1].set_xlabel("time (s)")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(plt, fig, out)
 
 
 def plot_phase_portraits(plt, np, log, events, portrait_last, out):
@@ -202,9 +200,7 @@ def plot_phase_portraits(plt, np, log, events, portrait_last, out):
             ax.grid(alpha=0.3)
             ax.legend(loc="best", fontsize=7)
     fig.suptitle(f"Joint phase portraits (angle vs velocity), {what}")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(plt, fig, out)
 
 
 def plot_lateral(plt, np, log, events, out):
@@ -232,9 +228,7 @@ def plot_lateral(plt, np, log, events, out):
     for ax in axes:
         ax.grid(alpha=0.3)
         ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(plt, fig, out)
 
 
 def plot_footsteps(plt, np, log, events, out):
@@ -260,9 +254,7 @@ def plot_footsteps(plt, np, log, events, out):
     ax.set_ylabel("y, world (m), +y left")
     ax.grid(alpha=0.3)
     ax.legend(loc="best", fontsize=8)
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(plt, fig, out)
 
 
 def plot_torques(plt, np, log, limits, limits_source, out):
@@ -287,14 +279,19 @@ def plot_torques(plt, np, log, limits, limits_source, out):
     for ax in axes[-1]:
         ax.set_xlabel("time (s)")
     fig.suptitle(f"Leg joint torques commanded, against the motor limits ({limits_source})")
-    fig.tight_layout()
-    fig.savefig(out, dpi=110)
-    plt.close(fig)
+    save_figure(plt, fig, out)
     return saturation
 
 
 # ---------------------------------------------------------------------------------------------
 # The Markdown page.
+
+def save_figure(plt, fig, out):
+    """Every figure of the reports the same way: laid out, 110 dpi PNG, closed."""
+    fig.tight_layout()
+    fig.savefig(out, dpi=110)
+    plt.close(fig)
+
 
 def fmt(value, digits=3):
     if value is None:
