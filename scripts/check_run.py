@@ -93,12 +93,14 @@ def main():
             worst = 0.0
             i0 = next((i for i in range(a, b + 1) if t[i] >= t[a] + 10.0), None)
             j = a
-            for i in range(i0 if i0 is not None else b + 1, b + 1):
+            window_sum = 0.0  # of yaw - heading over rows j..i, slid along with the window
+            for i in range(a, b + 1):
+                window_sum += yaw[i] - heading[i]
                 while t[j] < t[i] - 10.0:
+                    window_sum -= yaw[j] - heading[j]
                     j += 1
-                n = i - j + 1
-                mean_error = sum(yaw[k] - heading[k] for k in range(j, i + 1)) / n
-                worst = max(worst, abs(mean_error))
+                if i0 is not None and i >= i0:
+                    worst = max(worst, abs(window_sum / (i - j + 1)))
             good = worst <= args.max_heading_error
             print(f"  segment {t[a]:6.1f}-{t[b]:6.1f} s: largest |10 s mean of base yaw - "
                   f"heading| {worst:.3f} rad (limit {args.max_heading_error})"
