@@ -129,6 +129,14 @@ std::vector<RobustnessCase> RobustnessCases() {
       s->terrain.slope_deg = deg;
     };
   };
+  auto rough = [terrain_scene](double height_m) {
+    return [terrain_scene, height_m](sim::WalkScenario* s) {
+      s->model_path = terrain_scene;
+      s->terrain.kind = sim::TerrainKind::kRough;
+      s->terrain.bump_height_m = height_m;
+      s->terrain.bump_cell_m = 0.1;
+    };
+  };
   return {
       {"nominal", "nominal", "flat floor, friction 1, exact sensors, no latency",
        [](sim::WalkScenario*) {}},
@@ -152,19 +160,9 @@ std::vector<RobustnessCase> RobustnessCases() {
       {"slope-down-5", "terrain", "slope 5 deg down (from x = 1 m)", slope(-5.0)},
       {"slope-down-10", "terrain", "slope 10 deg down (from x = 1 m)", slope(-10.0)},
       {"rough-2cm", "terrain", "rough ground: 10 cm cells, heights uniform in [0, 2 cm] (seeded)",
-       [terrain_scene](sim::WalkScenario* s) {
-         s->model_path = terrain_scene;
-         s->terrain.kind = sim::TerrainKind::kRough;
-         s->terrain.bump_height_m = 0.02;
-         s->terrain.bump_cell_m = 0.1;
-       }},
+       rough(0.02)},
       {"rough-1cm", "terrain", "rough ground: 10 cm cells, heights uniform in [0, 1 cm] (seeded)",
-       [terrain_scene](sim::WalkScenario* s) {
-         s->model_path = terrain_scene;
-         s->terrain.kind = sim::TerrainKind::kRough;
-         s->terrain.bump_height_m = 0.01;
-         s->terrain.bump_cell_m = 0.1;
-       }},
+       rough(0.01)},
   };
 }
 

@@ -176,19 +176,14 @@ void WalkingController::UpdateCommand(const WalkCommand& command) {
   // The envelope first: clamp and count.
   const CommandEnvelope& envelope = settings_.envelope;
   telemetry_.command_requested = command;
+  auto bound = [](double value, double low, double high) {
+    return std::isfinite(value) ? std::clamp(value, low, high) : 0.0;
+  };
   WalkCommand bounded;
-  bounded.vx_mps = std::isfinite(command.vx_mps)
-                       ? std::clamp(command.vx_mps, -envelope.max_backward_mps,
-                                    envelope.max_forward_mps)
-                       : 0.0;
-  bounded.vy_mps = std::isfinite(command.vy_mps)
-                       ? std::clamp(command.vy_mps, -envelope.max_lateral_mps,
-                                    envelope.max_lateral_mps)
-                       : 0.0;
-  bounded.yaw_rate_radps = std::isfinite(command.yaw_rate_radps)
-                               ? std::clamp(command.yaw_rate_radps, -envelope.max_yaw_rate_radps,
-                                            envelope.max_yaw_rate_radps)
-                               : 0.0;
+  bounded.vx_mps = bound(command.vx_mps, -envelope.max_backward_mps, envelope.max_forward_mps);
+  bounded.vy_mps = bound(command.vy_mps, -envelope.max_lateral_mps, envelope.max_lateral_mps);
+  bounded.yaw_rate_radps =
+      bound(command.yaw_rate_radps, -envelope.max_yaw_rate_radps, envelope.max_yaw_rate_radps);
   if (bounded.vx_mps != command.vx_mps || bounded.vy_mps != command.vy_mps ||
       bounded.yaw_rate_radps != command.yaw_rate_radps) {
     ++telemetry_.command_clamps;
@@ -217,6 +212,14 @@ void WalkingController::StartStepping() {
   swing_target_frozen_ = false;
   swing_.liftoff_W = kinematics_.site_pose(model_->sole_site(Side::kRight)).position_W;
   swing_.duration_s = settings_.step_time_s - step_start_offset_s_;
+}
+
+double WalkingController::TimeToTouchdown_s() const {
+  return std::max(0.0, settings_.step_time_s - telemetry_.time_in_step_s);
+}
+
+double WalkingController::HeadingAhead_rad(double lookahead_s) const {
+  return telemetry_.heading_rad + telemetry_.command_applied.yaw_rate_radps * lookahead_s;
 }
 
 Eigen::Vector2d WalkingController::LipVelocity() const {
@@ -302,10 +305,8 @@ void WalkingController::PlanStep() {
   telemetry_.stance_foot_W = stance_W;
   // The LIP planes are those of the heading frame H: sagittal along the heading, frontal across,
   // at the heading of the step being planned (see WalkingSettings::turn_lookahead_steps).
-  const double lookahead_s = std::max(0.0, settings_.step_time_s - telemetry_.time_in_step_s) +
-                             settings_.turn_lookahead_steps * settings_.step_time_s;
-  const Eigen::Matrix2d R_WH = HeadingRotation(
-      telemetry_.heading_rad + telemetry_.command_applied.yaw_rate_radps * lookahead_s);
+  const Eigen::Matrix2d R_WH = HeadingRotation(HeadingAhead_rad(
+      TimeToTouchdown_s() + settings_.turn_lookahead_steps * settings_.step_time_s));
   const Eigen::Vector2d com_rel =
       R_WH.transpose() * (kinematics_.com_position_W() - stance_W).head<2>();
   const Eigen::Vector2d velocity = R_WH.transpose() * LipVelocity();
@@ -389,11 +390,7 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
       kinematics_.site_pose(model_->sole_site(robot::Other(telemetry_.stance))).position_W;
   targets->swing_velocity_W = sample.velocity_W;
   // The swing foot lands along the heading the robot will have at touchdown.
-  const double time_to_touchdown_s =
-      std::max(0.0, settings_.step_time_s - telemetry_.time_in_step_s);
-  targets->swing_orientation_W =
-      HeadingOrientation(telemetry_.heading_rad +
-                         telemetry_.command_applied.yaw_rate_radps * time_to_touchdown_s);
+  targets->swing_orientation_W = HeadingOrientation(HeadingAhead_rad(TimeToTouchdown_s()));
 }
 
 void WalkingController::IntegrateReferences(const Eigen::VectorXd& qvel_desired,

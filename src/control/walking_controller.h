@@ -244,6 +244,10 @@ class WalkingController {
   double Regulate(PlaneRegulator* regulator, bool enabled, const Eigen::Vector2d& x_pre,
                   double mirror);
   void Learn(PlaneRegulator* regulator, const Eigen::Vector2d& error, double mirror);
+  // The planned end of this step, from now (0 once it is due).
+  double TimeToTouchdown_s() const;
+  // The commanded heading `lookahead_s` from now, at the current yaw rate.
+  double HeadingAhead_rad(double lookahead_s) const;
   Eigen::Vector2d LipVelocity() const;
   const JointGains& GainsFor(int actuator) const;
 

@@ -277,19 +277,19 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     const Eigen::Vector2d base_xy(d.qpos[0], d.qpos[1]);
     summary.max_horizontal_drift_m =
         std::max(summary.max_horizontal_drift_m, (base_xy - summary.start_xy_m).norm());
+    const Eigen::Matrix3d base_rotation_W =
+        Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]).toRotationMatrix();
+    const double base_yaw_rad = robot::YawOf(base_rotation_W);
     if (tick % 10 == 0) {
-      const double yaw = robot::YawOf(
-          Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]).toRotationMatrix());
-      double unwrapped = yaw;
+      double unwrapped = base_yaw_rad;
       if (!samples.empty()) {
         const double previous = samples.back().base_yaw_rad;
-        unwrapped = previous + std::remainder(yaw - previous, 2.0 * EIGEN_PI);
+        unwrapped = previous + std::remainder(base_yaw_rad - previous, 2.0 * EIGEN_PI);
       }
       samples.push_back(Sample{d.time, base_xy, telemetry.heading_rad, unwrapped});
     }
 
     // Fall detection, then the fail-safe: damping only, for a moment, then stop.
-    const Eigen::Quaterniond orientation(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
     if (!summary.fell && TorsoFallen(d)) {
       summary.fell = true;
       summary.fall_time_s = d.time;
@@ -311,10 +311,9 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
     if (log.is_open() && tick % log_every == 0) {
       const robot::Kinematics& kin = controller.kinematics();
       const Eigen::Vector3d com = kin.com_position_W();
-      const double yaw = robot::YawOf(orientation.toRotationMatrix());
-      log << d.time << ',' << d.qpos[0] << ',' << d.qpos[1] << ',' << d.qpos[2] << ',' << yaw
-          << ',' << d.qvel[0] << ',' << d.qvel[1] << ',' << com.x() << ',' << com.y() << ','
-          << com.z() << ',' << segment.vx_mps << ',' << segment.vy_mps << ','
+      log << d.time << ',' << d.qpos[0] << ',' << d.qpos[1] << ',' << d.qpos[2] << ','
+          << base_yaw_rad << ',' << d.qvel[0] << ',' << d.qvel[1] << ',' << com.x() << ','
+          << com.y() << ',' << com.z() << ',' << segment.vx_mps << ',' << segment.vy_mps << ','
           << telemetry.command_applied.vx_mps << ',' << telemetry.command_applied.vy_mps << ','
           << (telemetry.stance == robot::Side::kLeft ? 'L' : 'R') << ','
           << static_cast<int>(telemetry.mode) << ',' << telemetry.steps << ','
@@ -329,9 +328,9 @@ WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings
       for (const Eigen::Vector3d* v : {&telemetry.swing_foot_W, &telemetry.swing_reference_W}) {
         log << ',' << v->x() << ',' << v->y() << ',' << v->z();
       }
-      const Eigen::Matrix3d rotation = orientation.toRotationMatrix();
-      log << ',' << std::atan2(rotation(2, 1), rotation(2, 2)) << ','
-          << std::asin(std::clamp(-rotation(2, 0), -1.0, 1.0)) << ',' << telemetry.heading_rad
+      log << ',' << std::atan2(base_rotation_W(2, 1), base_rotation_W(2, 2)) << ','
+          << std::asin(std::clamp(-base_rotation_W(2, 0), -1.0, 1.0)) << ','
+          << telemetry.heading_rad
           << ',' << segment.yaw_rate_radps << ',' << telemetry.command_applied.yaw_rate_radps
           << ','
           << robot::YawOf(kin.site_pose(controller_model.sole_site(telemetry.stance)).rotation_W);
