@@ -79,6 +79,16 @@ std::vector<Tick> WalkingLikeTicks(bool double_support) {
   return ticks;
 }
 
+// Every benchmark here: single (0) and double (1) support, 5 repetitions, aggregates only.
+void PerSupportMode(benchmark::internal::Benchmark* registration) {
+  registration->Arg(0)
+      ->Arg(1)
+      ->ArgName("double_support")
+      ->Unit(benchmark::kMicrosecond)
+      ->Repetitions(5)
+      ->ReportAggregatesOnly(true);
+}
+
 void IkTick(benchmark::State& state) {
   const robot::RobotModel& model = Model();
   const std::vector<Tick> ticks = WalkingLikeTicks(state.range(0) != 0);
@@ -100,13 +110,7 @@ void IkTick(benchmark::State& state) {
   state.counters["qp_iterations"] =
       benchmark::Counter(static_cast<double>(qp_iterations), benchmark::Counter::kAvgIterations);
 }
-BENCHMARK(IkTick)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("double_support")
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(IkTick)->Apply(PerSupportMode);
 
 // The last problem of the IK at each configuration, copied out.
 std::vector<qp::DenseQpProblem> LastProblems(bool double_support) {
@@ -147,20 +151,8 @@ void QpSolve(benchmark::State& state, qp::QpStart start) {
 }
 void QpCold(benchmark::State& state) { QpSolve(state, qp::QpStart::kCold); }
 void QpWarm(benchmark::State& state) { QpSolve(state, qp::QpStart::kWarm); }
-BENCHMARK(QpCold)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("double_support")
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
-BENCHMARK(QpWarm)
-    ->Arg(0)
-    ->Arg(1)
-    ->ArgName("double_support")
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(QpCold)->Apply(PerSupportMode);
+BENCHMARK(QpWarm)->Apply(PerSupportMode);
 
 }  // namespace
 }  // namespace lipwalk::ik

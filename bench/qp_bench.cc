@@ -105,19 +105,15 @@ struct ProblemFamily {
 
 double GradientScale(const benchmark::State& state) { return 0.01 * state.range(0); }
 
-void Cold(benchmark::State& state) {
-  std::mt19937_64 rng(1);
-  std::vector<DenseQpProblem> problems;
-  for (int k = 0; k < 16; ++k) {
-    problems.emplace_back(kVariables, kEqualities, kRows);
-    ProblemFamily(rng, GradientScale(state)).Instance(0.0, &problems.back());
-  }
-  DenseQpSolver solver(kVariables, kEqualities, kRows);
-  std::size_t next = 0;
+// The timed loop: the problems in turn from `first`, one solve per iteration; counters: mean
+// iterations and active-set size per solve.
+void SolveInTurn(benchmark::State& state, const std::vector<DenseQpProblem>& problems,
+                 std::size_t first, QpStart start, DenseQpSolver* solver) {
+  std::size_t next = first;
   double iterations = 0.0;
   double active = 0.0;
   for (auto _ : state) {
-    const QpResult result = solver.Solve(problems[next], QpStart::kCold);
+    const QpResult result = solver->Solve(problems[next], start);
     benchmark::DoNotOptimize(result);
     if (result.status != QpStatus::kSolved) {
       state.SkipWithError("not solved");
@@ -129,6 +125,17 @@ void Cold(benchmark::State& state) {
   }
   state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
   state.counters["active"] = benchmark::Counter(active, benchmark::Counter::kAvgIterations);
+}
+
+void Cold(benchmark::State& state) {
+  std::mt19937_64 rng(1);
+  std::vector<DenseQpProblem> problems;
+  for (int k = 0; k < 16; ++k) {
+    problems.emplace_back(kVariables, kEqualities, kRows);
+    ProblemFamily(rng, GradientScale(state)).Instance(0.0, &problems.back());
+  }
+  DenseQpSolver solver(kVariables, kEqualities, kRows);
+  SolveInTurn(state, problems, 0, QpStart::kCold, &solver);
 }
 
 // One period of one family in 32 ticks.
@@ -148,22 +155,7 @@ void SolveSequence(benchmark::State& state, QpStart start) {
   const std::vector<DenseQpProblem> problems = Sequence(GradientScale(state));
   DenseQpSolver solver(kVariables, kEqualities, kRows);
   solver.Solve(problems.front(), QpStart::kCold);
-  std::size_t next = 1;
-  double iterations = 0.0;
-  double active = 0.0;
-  for (auto _ : state) {
-    const QpResult result = solver.Solve(problems[next], start);
-    benchmark::DoNotOptimize(result);
-    if (result.status != QpStatus::kSolved) {
-      state.SkipWithError("not solved");
-      break;
-    }
-    iterations += result.iterations;
-    active += result.active_set_size;
-    next = (next + 1) % problems.size();
-  }
-  state.counters["iterations"] = benchmark::Counter(iterations, benchmark::Counter::kAvgIterations);
-  state.counters["active"] = benchmark::Counter(active, benchmark::Counter::kAvgIterations);
+  SolveInTurn(state, problems, 1, start, &solver);
 }
 
 void Warm(benchmark::State& state) { SolveSequence(state, QpStart::kWarm); }
