@@ -7,11 +7,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <cmath>
-#include <sstream>
-#include <utility>
 #include <vector>
 
 namespace lipwalk::sim {
@@ -29,6 +28,13 @@ WalkScenario Scenario(double duration_s, double vx_mps, double vy_mps) {
   scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0},
                       CommandSegment{3.0, vx_mps, vy_mps, 0.0}};
   return scenario;
+}
+
+// A walk with its outputs written to `dir`.
+WalkSummary RunWritingTo(const WalkScenario& scenario, const std::filesystem::path& dir) {
+  RunOptions options;
+  options.out_dir = dir.string();
+  return RunWalk(scenario, {}, options);
 }
 
 TEST(WalkRunnerTest, StepsInPlaceWithoutFallingOrDrifting) {
@@ -73,9 +79,7 @@ TEST(WalkRunnerTest, SameSeedGivesTheSameLogBitForBit) {
 
 TEST(WalkRunnerTest, WritesCompleteOutputsWithTheRequiredColumns) {
   const std::filesystem::path dir = TempDir("outputs");
-  RunOptions options;
-  options.out_dir = dir.string();
-  const WalkSummary summary = RunWalk(Scenario(2.0, 0.0, 0.0), {}, options);
+  const WalkSummary summary = RunWritingTo(Scenario(2.0, 0.0, 0.0), dir);
   ASSERT_TRUE(std::filesystem::exists(dir / "log.csv"));
   ASSERT_TRUE(std::filesystem::exists(dir / "summary.json"));
   EXPECT_FALSE(std::filesystem::exists(dir / "log.csv.partial"));
@@ -112,29 +116,18 @@ TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
   WalkScenario scenario = Scenario(14.0, 0.2, 0.0);
   scenario.stop_at_end_s = 5.0;  // walk 6 s at 0.2 m/s, then stop
   const std::filesystem::path dir = TempDir("stop");
-  RunOptions options;
-  options.out_dir = dir.string();
-  const WalkSummary summary = RunWalk(scenario, {}, options);
+  const WalkSummary summary = RunWritingTo(scenario, dir);
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
   EXPECT_TRUE(summary.stopped);
   // Stepping in place over the last two seconds: the base stays within 10 cm.
-  std::ifstream log(dir / "log.csv");
-  std::string line;
-  std::getline(log, line);
-  std::vector<std::pair<double, double>> xy_last_second;
-  while (std::getline(log, line)) {
-    std::stringstream row(line);
-    std::string t, x, y;
-    std::getline(row, t, ',');
-    std::getline(row, x, ',');
-    std::getline(row, y, ',');
-    if (std::stod(t) >= scenario.duration_s - 2.0) {
-      xy_last_second.emplace_back(std::stod(x), std::stod(y));
-    }
-  }
-  ASSERT_GT(xy_last_second.size(), 50u);
-  EXPECT_LT(std::hypot(xy_last_second.back().first - xy_last_second.front().first,
-                       xy_last_second.back().second - xy_last_second.front().second),
+  const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_x", "base_y"});
+  const std::vector<double>& t = log.at("t");
+  const std::size_t first = std::lower_bound(t.begin(), t.end(), scenario.duration_s - 2.0) -
+                            t.begin();
+  ASSERT_GT(t.size() - first, 50u);
+  const std::size_t last = t.size() - 1;
+  EXPECT_LT(std::hypot(log.at("base_x")[last] - log.at("base_x")[first],
+                       log.at("base_y")[last] - log.at("base_y")[first]),
             0.10);
   std::filesystem::remove_all(dir);
 }
@@ -145,9 +138,7 @@ TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
   WalkScenario scenario = Scenario(13.0, 0.3, 0.0);
   scenario.command.back().yaw_rate_radps = 0.3;
   const std::filesystem::path dir = TempDir("turn");
-  RunOptions options;
-  options.out_dir = dir.string();
-  const WalkSummary summary = RunWalk(scenario, {}, options);
+  const WalkSummary summary = RunWritingTo(scenario, dir);
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
   // Unwrapped base yaw from the log, between the command's start and the end.
   const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_yaw"});
@@ -165,9 +156,7 @@ TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
 // heading is the mean over whole strides (5 s windows, about 8 strides).
 TEST(WalkRunnerTest, HoldsItsHeadingWalkingAtHalfAMetrePerSecond) {
   const std::filesystem::path dir = TempDir("heading");
-  RunOptions options;
-  options.out_dir = dir.string();
-  const WalkSummary summary = RunWalk(Scenario(35.0, 0.5, 0.0), {}, options);
+  const WalkSummary summary = RunWritingTo(Scenario(35.0, 0.5, 0.0), dir);
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
   const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_yaw", "heading"});
   const std::vector<double>& t = log.at("t");
