@@ -34,6 +34,15 @@ void ExpectKkt(const DenseQpProblem& problem, const DenseQpSolver& solver) {
   EXPECT_LE(kkt.complementarity, kKktTolerance);
 }
 
+// A cold solve by a solver of the problem's size reports infeasibility and still leaves a finite
+// solution.
+void ExpectInfeasible(const DenseQpProblem& problem) {
+  DenseQpSolver solver(problem.num_variables(), problem.num_equalities(),
+                       problem.num_inequalities());
+  EXPECT_EQ(solver.Solve(problem).status, QpStatus::kInfeasible);
+  EXPECT_TRUE(solver.solution().allFinite());
+}
+
 // min 1/2 |x|^2 - 1'x over x in [0, 1]^3 (n = 3), plus whatever a test adds.
 DenseQpProblem SmallBoxProblem(int num_equalities, int num_inequalities) {
   DenseQpProblem problem(3, num_equalities, num_inequalities);
@@ -106,9 +115,7 @@ TEST(DenseQpStatusTest, ContradictoryBoundsAndRowAreInfeasible) {
   DenseQpProblem problem = SmallBoxProblem(0, 1);
   problem.ineq_matrix.setOnes();
   problem.ineq_lower(0) = 4.0;
-  DenseQpSolver solver(3, 0, 1);
-  EXPECT_EQ(solver.Solve(problem).status, QpStatus::kInfeasible);
-  EXPECT_TRUE(solver.solution().allFinite());
+  ExpectInfeasible(problem);
 }
 
 TEST(DenseQpStatusTest, ContradictoryRowsAreInfeasible) {
@@ -119,18 +126,14 @@ TEST(DenseQpStatusTest, ContradictoryRowsAreInfeasible) {
   problem.ineq_upper(0) = 1.0;
   problem.ineq_matrix.row(1) << 2.0, 2.0, 0.0;
   problem.ineq_lower(1) = 3.0;
-  DenseQpSolver solver(3, 0, 2);
-  EXPECT_EQ(solver.Solve(problem).status, QpStatus::kInfeasible);
-  EXPECT_TRUE(solver.solution().allFinite());
+  ExpectInfeasible(problem);
 }
 
 TEST(DenseQpStatusTest, EqualityOutsideTheBoundsIsInfeasible) {
   DenseQpProblem problem = SmallBoxProblem(1, 0);
   problem.eq_matrix.row(0) << 1.0, 0.0, 0.0;
   problem.eq_rhs(0) = 2.0;
-  DenseQpSolver solver(3, 1, 0);
-  EXPECT_EQ(solver.Solve(problem).status, QpStatus::kInfeasible);
-  EXPECT_TRUE(solver.solution().allFinite());
+  ExpectInfeasible(problem);
 }
 
 TEST(DenseQpStatusTest, InconsistentEqualitiesAreInfeasible) {
@@ -140,9 +143,7 @@ TEST(DenseQpStatusTest, InconsistentEqualitiesAreInfeasible) {
   problem.eq_rhs(0) = 1.0;
   problem.eq_matrix.row(1) << 2.0, 2.0, 0.0;
   problem.eq_rhs(1) = 3.0;
-  DenseQpSolver solver(3, 2, 0);
-  EXPECT_EQ(solver.Solve(problem).status, QpStatus::kInfeasible);
-  EXPECT_TRUE(solver.solution().allFinite());
+  ExpectInfeasible(problem);
 }
 
 TEST(DenseQpStatusTest, EqualBoundsContradictingAnEqualityAreInfeasible) {
