@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <random>
 
@@ -86,20 +87,16 @@ void Report(const char* name, const Statistics& statistics) {
       statistics.max_active);
 }
 
-// 1000 problems of IK size: 30-40 variables, 6-12 equalities, bounds on every variable, 0-20
-// general rows; each size gets its own solver, as the IK would have. The scale of g and the
-// distance of the constraints from the feasible point vary over two and three decades, so that
-// the solutions range from vertices (n active constraints) to about 25 free directions.
-TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
-  std::mt19937_64 rng(20240603);
+// `trials` random feasible problems, each of the shape `shape_of(rng, trial)` drawn from one
+// engine seeded with `seed`, each solved cold by a solver of its size and checked against the
+// oracle; stops at the first failing trial, then prints the statistics under `name`.
+template <typename ShapeOf>
+void CheckRandomProblemsAgainstOracle(const char* name, std::uint64_t seed, int trials,
+                                      ShapeOf shape_of) {
+  std::mt19937_64 rng(seed);
   Statistics statistics;
-  for (int trial = 0; trial < 1000; ++trial) {
-    RandomProblemShape shape;
-    shape.num_variables = UniformInt(rng, 30, 40);
-    shape.num_equalities = UniformInt(rng, 6, 12);
-    shape.num_inequalities = UniformInt(rng, 0, 20);
-    shape.gradient_scale = std::pow(10.0, testing::Uniform(rng, -2.0, 1.0));
-    shape.side_distance = std::pow(10.0, testing::Uniform(rng, -1.0, 1.0));
+  for (int trial = 0; trial < trials; ++trial) {
+    const RandomProblemShape shape = shape_of(rng, trial);
     const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
     DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
     SCOPED_TRACE(trial);
@@ -108,34 +105,43 @@ TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
       break;
     }
   }
-  Report("random IK-size", statistics);
+  Report(name, statistics);
+}
+
+// 1000 problems of IK size: 30-40 variables, 6-12 equalities, bounds on every variable, 0-20
+// general rows; each size gets its own solver, as the IK would have. The scale of g and the
+// distance of the constraints from the feasible point vary over two and three decades, so that
+// the solutions range from vertices (n active constraints) to about 25 free directions.
+TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
+  CheckRandomProblemsAgainstOracle(
+      "random IK-size", 20240603, 1000, [](std::mt19937_64& rng, int) {
+        RandomProblemShape shape;
+        shape.num_variables = UniformInt(rng, 30, 40);
+        shape.num_equalities = UniformInt(rng, 6, 12);
+        shape.num_inequalities = UniformInt(rng, 0, 20);
+        shape.gradient_scale = std::pow(10.0, testing::Uniform(rng, -2.0, 1.0));
+        shape.side_distance = std::pow(10.0, testing::Uniform(rng, -1.0, 1.0));
+        return shape;
+      });
 }
 
 // The same property with the badly conditioned Hessians of weighted IK tasks (cond up to 1e8)
 // and, in alternation, small gradients and distant constraints (few of them active), to cover
 // both ends.
 TEST(DenseQpOracleTest, IllConditionedAndLightlyConstrainedProblemsAgree) {
-  std::mt19937_64 rng(77);
-  Statistics statistics;
-  for (int trial = 0; trial < 100; ++trial) {
-    RandomProblemShape shape;
-    shape.num_variables = UniformInt(rng, 30, 40);
-    shape.num_equalities = UniformInt(rng, 6, 12);
-    shape.num_inequalities = UniformInt(rng, 0, 20);
-    const bool ill_conditioned = trial % 2 == 0;
-    shape.min_eigenvalue_log10 = ill_conditioned ? -4.0 : -1.0;
-    shape.max_eigenvalue_log10 = ill_conditioned ? 4.0 : 1.0;
-    shape.gradient_scale = ill_conditioned ? 10.0 : 0.1;
-    shape.side_distance = ill_conditioned ? 0.5 : 5.0;
-    const DenseQpProblem problem = RandomFeasibleProblem(rng, shape);
-    DenseQpSolver solver(shape.num_variables, shape.num_equalities, shape.num_inequalities);
-    SCOPED_TRACE(trial);
-    CheckAgainstOracle(problem, solver, QpStart::kCold, &statistics);
-    if (::testing::Test::HasFailure()) {
-      break;
-    }
-  }
-  Report("conditioning", statistics);
+  CheckRandomProblemsAgainstOracle(
+      "conditioning", 77, 100, [](std::mt19937_64& rng, int trial) {
+        RandomProblemShape shape;
+        shape.num_variables = UniformInt(rng, 30, 40);
+        shape.num_equalities = UniformInt(rng, 6, 12);
+        shape.num_inequalities = UniformInt(rng, 0, 20);
+        const bool ill_conditioned = trial % 2 == 0;
+        shape.min_eigenvalue_log10 = ill_conditioned ? -4.0 : -1.0;
+        shape.max_eigenvalue_log10 = ill_conditioned ? 4.0 : 1.0;
+        shape.gradient_scale = ill_conditioned ? 10.0 : 0.1;
+        shape.side_distance = ill_conditioned ? 0.5 : 5.0;
+        return shape;
+      });
 }
 
 }  // namespace
