@@ -25,8 +25,6 @@ find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 find_package(glfw3 3.3 REQUIRED)  # the OpenGL context of the video renderer and the viewer
 
-# Where the robot model and configurations live, so the binary finds them from any directory.
-set(LIPWALK_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 
 # The library: one static library per pipeline stage (src/<stage>/), linked in the order of the
 # pipeline so that a stage can only use the stages upstream of it. lipwalk_core is all of them.
@@ -44,12 +42,15 @@ function(lipwalk_stage stage)
     set(scope INTERFACE)
   endif()
   target_include_directories(${target} ${scope} "${CMAKE_CURRENT_SOURCE_DIR}/src")
-  target_compile_definitions(${target} ${scope} EIGEN_MPL2_ONLY
-    LIPWALK_DATA_DIR="${LIPWALK_DATA_DIR}")
+  target_compile_definitions(${target} ${scope} EIGEN_MPL2_ONLY)
   target_link_libraries(${target} ${scope} Eigen3::Eigen ${ARG_DEPS})
 endfunction()
 
 lipwalk_stage(common DEPS nlohmann_json::nlohmann_json)
+# The source tree, the data folder of a binary run from the build tree (src/common/data_dir.cc);
+# defined on that one file so that every other object is the same whatever the checkout's path.
+set_source_files_properties(src/common/data_dir.cc PROPERTIES
+  COMPILE_DEFINITIONS "LIPWALK_SOURCE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}\"")
 lipwalk_stage(lip DEPS lipwalk_common)
 lipwalk_stage(adaptation DEPS lipwalk_lip)
 lipwalk_stage(qp DEPS lipwalk_common)

@@ -24,6 +24,7 @@
 #include "config/walk_config.h"
 #include "sim/robustness.h"
 #include "sim/walk_runner.h"
+#include "common/data_dir.h"
 
 namespace lipwalk::app {
 namespace {
@@ -121,7 +122,7 @@ struct RobustnessCase {
 
 std::vector<RobustnessCase> RobustnessCases() {
   const std::string terrain_scene =
-      (fs::path(LIPWALK_DATA_DIR) / "models" / "scene_terrain.xml").string();
+      (DataDir() / "models" / "scene_terrain.xml").string();
   auto slope = [terrain_scene](double deg) {
     return [terrain_scene, deg](sim::WalkScenario* s) {
       s->model_path = terrain_scene;
@@ -221,7 +222,7 @@ int WriteManifestAndResults(const nlohmann::json& manifest, const fs::path& out_
 }
 
 int RunRobustness(const Experiment& experiment, const ExperimentOptions& options) {
-  const fs::path config_dir = fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments";
+  const fs::path config_dir = DataDir() / "configs" / "experiments";
   const config::WalkConfig push_config =
       LoadExperimentConfig(config_dir / "robustness-push.yaml", options.overrides);
   const config::WalkConfig case_config =
@@ -364,7 +365,7 @@ std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
 }
 
 int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) {
-  const fs::path config_dir = fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments";
+  const fs::path config_dir = DataDir() / "configs" / "experiments";
   const config::WalkConfig base_config =
       LoadExperimentConfig(config_dir / "envelope.yaml", options.overrides);
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
@@ -481,7 +482,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
     throw InputError("experiment: --quick is only for 'robustness' and 'envelope'");
   }
   const fs::path config_path =
-      fs::path(LIPWALK_DATA_DIR) / "configs" / "experiments" / (experiment.name + ".yaml");
+      DataDir() / "configs" / "experiments" / (experiment.name + ".yaml");
   if (!fs::is_regular_file(config_path)) {
     throw RunError("the experiment's configuration " + config_path.string() + " is missing");
   }
@@ -492,7 +493,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   nlohmann::json manifest;
   manifest["experiment"] = experiment.name;
   manifest["description"] = experiment.description;
-  manifest["config"] = fs::relative(config_path, LIPWALK_DATA_DIR).string();
+  manifest["config"] = fs::relative(config_path, DataDir()).string();
   manifest["overrides"] = options.overrides;
   manifest["runs"] = nlohmann::json::array();
   bool any_fell = false;

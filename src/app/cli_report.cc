@@ -18,6 +18,7 @@
 
 #include "app/commands.h"
 #include "common/error.h"
+#include "common/data_dir.h"
 
 extern char** environ;
 
@@ -36,11 +37,11 @@ std::string PythonInterpreter() {
 
 int RunDataScript(const std::string& script, const std::vector<std::string>& args) {
   const std::filesystem::path script_path =
-      std::filesystem::path(LIPWALK_DATA_DIR) / "scripts" / script;
+      DataDir() / "scripts" / script;
   if (!std::filesystem::is_regular_file(script_path)) {
     throw RunError("the script " + script_path.string() +
-                   " does not exist (lipwalk looks for it in the source folder it was built "
-                   "from)");
+                   " does not exist (lipwalk looks for its data in $LIPWALK_DATA_DIR, then "
+                   "<prefix>/share/lipwalk beside an installed binary, then its source tree)");
   }
   const std::string python = PythonInterpreter();
   if (access(python.c_str(), X_OK) != 0) {

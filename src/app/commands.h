@@ -16,7 +16,7 @@ void RegisterViewCommand(CLI::App& app);    // `view`              (cli_view.cc)
 void RegisterReportCommand(CLI::App& app);      // `report`            (cli_report.cc)
 void RegisterExperimentCommand(CLI::App& app);  // `experiment`        (cli_experiment.cc)
 
-// Runs `<python> <LIPWALK_DATA_DIR>/scripts/<script> <args...>` (python: $LIPWALK_PYTHON, else
+// Runs `<python> <DataDir()>/scripts/<script> <args...>` (python: $LIPWALK_PYTHON, else
 // /usr/bin/python3) and returns its exit code. Throws RunError if the script or the interpreter
 // is missing. Shared by `report` and `experiment` (defined in cli_report.cc).
 int RunDataScript(const std::string& script, const std::vector<std::string>& args);

@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "common/error.h"
+#include "common/data_dir.h"
 
 namespace lipwalk::robot {
 namespace {
@@ -43,7 +44,7 @@ JointIndex MakeJointIndex(const mjModel* model, const std::string& name, const s
 }  // namespace
 
 std::string RobotModel::DefaultScenePath() {
-  return std::string(LIPWALK_DATA_DIR) + "/models/scene.xml";
+  return (DataDir() / "models" / "scene.xml").string();
 }
 
 RobotModel RobotModel::Load(const std::string& path) {

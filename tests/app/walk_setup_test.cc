@@ -2,6 +2,7 @@
 // must run exactly the controller that the closed-loop tests in tests/sim run.
 
 #include "app/walk_setup.h"
+#include "common/data_dir.h"
 
 #include <gtest/gtest.h>
 
@@ -70,7 +71,7 @@ TEST(WalkSetupTest, ConfigDefaultsAreTheControllerDefaults) {
 
 TEST(WalkSetupTest, TheShippedDemoFileIsTheBuiltInDemo) {
   const config::WalkConfig from_file =
-      config::LoadWalkConfig(std::string(LIPWALK_DATA_DIR) + "/configs/demo.yaml");
+      config::LoadWalkConfig((DataDir() / "configs" / "demo.yaml").string());
   EXPECT_TRUE(from_file == config::DemoConfig());
 }
 

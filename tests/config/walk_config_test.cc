@@ -13,12 +13,13 @@
 #include <vector>
 
 #include "common/error.h"
+#include "common/data_dir.h"
 
 namespace lipwalk::config {
 namespace {
 
 std::string DataPath(const std::string& relative) {
-  return std::string(LIPWALK_DATA_DIR) + "/" + relative;
+  return (DataDir() / relative).string();
 }
 
 // The message of the InputError that `parse` throws; a test failure if it throws nothing.

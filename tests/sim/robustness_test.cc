@@ -17,6 +17,7 @@
 #include "common/error.h"
 #include "sim/mujoco_robot.h"
 #include "sim/walk_runner.h"
+#include "common/data_dir.h"
 
 namespace lipwalk::sim {
 namespace {
@@ -151,7 +152,7 @@ TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
 }
 
 TEST(RobustnessTest, TerrainFieldFollowsTheSlopeAndTheSeed) {
-  const std::string path = std::string(LIPWALK_DATA_DIR) + "/models/scene_terrain.xml";
+  const std::string path = (DataDir() / "models" / "scene_terrain.xml").string();
   auto height_at = [](const robot::RobotModel& model, double x, double y) {
     const mjModel& m = model.mj();
     const int geom = mj_name2id(&m, mjOBJ_GEOM, "terrain");
