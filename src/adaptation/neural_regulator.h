@@ -24,8 +24,11 @@
 // for every 1 ms tick; Learn is called once per step and does not allocate either.
 
 #include <Eigen/Core>
+#include <cstdint>
+#include <limits>
 #include <random>
 
+#include "common/settings.h"
 #include "lip/template_plant.h"
 
 namespace lipwalk::adaptation {
@@ -59,8 +62,35 @@ struct RegulatorConfig {
   // Bound on |W| [m], (0, 100].
   double output_weight_norm_max = 1.0;
 
+  // Seed of the engine the runner hands the controller to draw V (the regulator never draws).
+  std::uint64_t seed = 7;
+
   // Throws lipwalk::InputError naming the field, its value and the allowed range.
   void Validate() const;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = RegulatorConfig;
+    using settings::Closed;
+    using settings::OpenClosed;
+    f.Int("hidden_units", &S::hidden_units, 1, kMaxHiddenUnits, "neurons in the hidden layer");
+    f.Number("learning_rate", &S::learning_rate, Closed(kMinLearningRate, kMaxLearningRate),
+             "normalized learning rate: fraction of the one-step least-squares correction");
+    f.Number("output_limit_m", &S::phi_max_m, OpenClosed(0.0, 0.5),
+             "bound on the footstep correction |phi|");
+    f.Number("position_scale_m", &S::position_scale_m, OpenClosed(0.0, 10.0),
+             "input scale of the pre-impact position");
+    f.Number("velocity_scale_mps", &S::velocity_scale_mps, OpenClosed(0.0, 10.0),
+             "input scale of the pre-impact velocity");
+    f.Number("command_scale_mps", &S::command_scale_mps, OpenClosed(0.0, 10.0),
+             "input scale of the commanded velocity");
+    f.Number("input_weight_std", &S::input_weight_std, OpenClosed(0.0, 10.0),
+             "standard deviation of the fixed input weights V");
+    f.Number("output_weight_norm_max", &S::output_weight_norm_max, OpenClosed(0.0, 100.0),
+             "bound on |W|");
+    f.Int("seed", &S::seed, 0, std::numeric_limits<std::uint64_t>::max(),
+          "draws the fixed input weights V");
+  }
 };
 
 struct Input {

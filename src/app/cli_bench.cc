@@ -40,7 +40,7 @@ struct RecordedTick {
 
 nlohmann::json BenchIk(int repetitions) {
   const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
-  const control::WalkingSettings settings = ToWalkingSettings(config::DemoConfig());
+  const control::WalkingSettings settings = config::DemoConfig();
   robot::Kinematics kinematics(model);
   ik::QpInverseKinematics ik(model, settings.ik);
   std::mt19937_64 rng(1);
@@ -99,7 +99,7 @@ nlohmann::json BenchLoop(double duration_s) {
   config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(duration_s),
                         "bench loop");
   const sim::WalkSummary summary =
-      sim::RunWalk(ToScenario(walk_config), ToWalkingSettings(walk_config), sim::RunOptions{});
+      sim::RunWalk(ToScenario(walk_config), walk_config, sim::RunOptions{});
   nlohmann::json json;
   json["realtime_factor"] = summary.realtime_factor;
   json["controller_share"] = summary.controller_share;

@@ -240,7 +240,7 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
     sweep.trials = 20;
   }
   const sim::WalkScenario push_base = ToScenario(push_config);
-  const control::WalkingSettings push_settings = ToWalkingSettings(push_config);
+  const control::WalkingSettings push_settings = push_config;
   std::mt19937_64 push_rng(push_base.seed);
   const std::vector<sim::PushTrial> trials = sim::MakePushTrials(sweep, push_rng);
   std::vector<sim::WalkJob> jobs;
@@ -265,7 +265,7 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
       }
       sim::WalkScenario scenario = ToScenario(walk_config);
       c.apply(&scenario);
-      jobs.push_back({scenario, ToWalkingSettings(walk_config)});
+      jobs.push_back({scenario, walk_config});
       case_runs.push_back({&c, regulator});
     }
   }
@@ -396,7 +396,7 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
       walk_config.sim.duration_s = start_s + ramp_s + hold_s;
       walk_config.sim.stop_at_end_s = 0.0;
       config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
-      jobs.push_back({ToScenario(walk_config), ToWalkingSettings(walk_config)});
+      jobs.push_back({ToScenario(walk_config), walk_config});
       runs.push_back({&direction, level, command});
     }
   }
@@ -471,7 +471,7 @@ sim::WalkSummary RunOne(const fs::path& config_path, const RunSpec& run,
   sim::RunOptions run_options;
   run_options.out_dir = run_dir.string();
   run_options.progress = !quiet;
-  return sim::RunWalk(ToScenario(walk_config), ToWalkingSettings(walk_config), run_options);
+  return sim::RunWalk(ToScenario(walk_config), walk_config, run_options);
 }
 
 int RunExperimentCommand(const ExperimentOptions& options) {

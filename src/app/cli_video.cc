@@ -69,7 +69,7 @@ int RunVideoCommand(const VideoOptions& options) {
     video.OnTick(d, telemetry);
   };
   const sim::WalkSummary summary =
-      sim::RunWalk(scenario, ToWalkingSettings(walk_config), run_options);
+      sim::RunWalk(scenario, walk_config, run_options);
   const int frames = video.Finish();
 
   nlohmann::json out = nlohmann::json::parse(sim::SummaryJson(summary));

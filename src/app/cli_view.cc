@@ -33,7 +33,7 @@ int RunViewCommand(const ViewOptions& options) {
       ResolveWalkConfig(options.config_path, options.overrides, 0.0);
   render::ViewerOptions viewer;
   viewer.scenario = ToScenario(walk_config);
-  viewer.settings = ToWalkingSettings(walk_config);
+  viewer.settings = walk_config;
   viewer.width = options.width;
   viewer.height = options.height;
   viewer.exit_after_s = options.exit_after_s;

@@ -18,7 +18,6 @@ config::WalkConfig ResolveWalkConfig(const std::string& config_path,
                                      const std::vector<std::string>& overrides,
                                      double duration_s);
 
-control::WalkingSettings ToWalkingSettings(const config::WalkConfig& config);
 sim::WalkScenario ToScenario(const config::WalkConfig& config);
 
 }  // namespace lipwalk::app

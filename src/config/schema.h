@@ -18,6 +18,7 @@
 #include <utility>
 #include <vector>
 
+#include "common/settings.h"
 #include "config/walk_config.h"
 
 namespace lipwalk::config::schema {
@@ -58,8 +59,7 @@ std::string DecodeName(const YAML::Node& node, const Where& where);
 // "a list", "a mapping", "\"abc\"", ... for "got ..." in messages.
 std::string Describe(const YAML::Node& node);
 
-// The shortest text that parses back to exactly this double.
-std::string FormatNumber(double value);
+using settings::FormatNumber;
 // A double-quoted YAML string that parses back to exactly this text.
 std::string QuoteYaml(const std::string& text);
 std::string Join(const std::vector<std::string>& items, const std::string& separator);
@@ -67,19 +67,9 @@ std::string Join(const std::vector<std::string>& items, const std::string& separ
 std::string UnknownKey(const std::string& key, const std::string& section,
                        const std::vector<std::string>& allowed);
 
-// An interval of allowed numbers; NaN is never inside.
-struct Range {
-  double lo = 0.0;
-  double hi = 0.0;
-  bool lo_open = false;
-  bool hi_open = false;
-  bool Contains(double value) const {
-    return (lo_open ? value > lo : value >= lo) && (hi_open ? value < hi : value <= hi);
-  }
-  std::string ToString() const;  // "(0, 3600]"
-};
-inline Range Closed(double lo, double hi) { return {lo, hi, false, false}; }
-inline Range OpenClosed(double lo, double hi) { return {lo, hi, true, false}; }
+using settings::Closed;
+using settings::OpenClosed;
+using settings::Range;
 
 // How a struct is written: one key per line, or inline as {key: value, ...}.
 enum class Style { kBlock, kFlow };
@@ -107,6 +97,10 @@ struct Field {
   Field Required() && {
     required = true;
     return std::move(*this);
+  }
+  Field& Required() & {
+    required = true;
+    return *this;
   }
 };
 
@@ -140,7 +134,7 @@ struct Schema {
   }
 };
 
-// Specialized once per struct in walk_config.cc.
+// Built once per struct from its static Describe() (end of this file).
 template <class S>
 const Schema<S>& SchemaOf();
 
@@ -372,8 +366,7 @@ Field<S> Text(std::string key, std::string S::*member, std::string doc) {
   return field;
 }
 
-template <class E>
-using Names = std::vector<std::pair<std::string, E>>;
+using settings::Names;
 
 template <class E>
 std::string NameOf(const Names<E>& names, E value) {
@@ -571,6 +564,83 @@ Field<S> List(std::string key, std::vector<T> S::*member, std::string doc, Order
     return true;
   };
   return field;
+}
+
+// ---- The builder a struct's Describe() fills ----
+
+// Member pointers of a base class (WalkConfig's controller sections are those of its base
+// control::WalkingSettings) convert to members of S.
+template <class S>
+class Fields {
+ public:
+  template <class B>
+  Field<S>& Number(std::string key, double B::*member, Range range, std::string doc) {
+    return Add(schema::Number<S>(std::move(key), Own(member), range, std::move(doc)));
+  }
+  template <class B, class T>
+  Field<S>& Int(std::string key, T B::*member, std::common_type_t<T> lo, std::common_type_t<T> hi,
+                std::string doc) {
+    return Add(schema::Int<S, T>(std::move(key), Own(member), lo, hi, std::move(doc)));
+  }
+  template <class B>
+  Field<S>& Flag(std::string key, bool B::*member, std::string doc) {
+    return Add(schema::Flag<S>(std::move(key), Own(member), std::move(doc)));
+  }
+  template <class B>
+  Field<S>& Text(std::string key, std::string B::*member, std::string doc) {
+    return Add(schema::Text<S>(std::move(key), Own(member), std::move(doc)));
+  }
+  template <class B, class E>
+  Field<S>& Choice(std::string key, E B::*member, Names<E> names, std::string doc) {
+    return Add(schema::Choice<S, E>(std::move(key), Own(member), std::move(names), std::move(doc)));
+  }
+  template <class B, std::size_t N>
+  Field<S>& Numbers(std::string key, std::array<double, N> B::*member, Range range,
+                    std::string doc) {
+    return Add(schema::Numbers<S, N>(std::move(key), Own(member), range, std::move(doc)));
+  }
+  template <class B, class T>
+  Field<S>& Section(std::string key, T B::*member, std::string doc) {
+    return Add(schema::Section<S, T>(std::move(key), Own(member), std::move(doc)));
+  }
+  template <class B, class T>
+  Field<S>& List(std::string key, std::vector<T> B::*member, std::string doc,
+                 Order<T> order = {}) {
+    return Add(schema::List<S, T>(std::move(key), Own(member), std::move(doc), std::move(order)));
+  }
+  // A rule across fields, reported at `key`.
+  void Invariant(std::string key, std::function<bool(const S&)> holds, std::string problem) {
+    invariants_.push_back({std::move(key), std::move(holds), std::move(problem)});
+  }
+  // Written inline as {key: value, ...} instead of one key per line.
+  void Flow() { style_ = Style::kFlow; }
+
+  Schema<S> Build() && { return Schema<S>(style_, std::move(fields_), std::move(invariants_)); }
+
+ private:
+  template <class T, class B>
+  static T S::*Own(T B::*member) {
+    static_assert(std::is_base_of_v<B, S>, "a field must be a member of the struct or its base");
+    return member;
+  }
+  Field<S>& Add(Field<S> field) {
+    fields_.push_back(std::move(field));
+    return fields_.back();
+  }
+
+  Style style_ = Style::kBlock;
+  std::vector<Field<S>> fields_;
+  std::vector<schema::Invariant<S>> invariants_;
+};
+
+template <class S>
+const Schema<S>& SchemaOf() {
+  static const Schema<S> schema = [] {
+    Fields<S> fields;
+    S::Describe(fields);
+    return std::move(fields).Build();
+  }();
+  return schema;
 }
 
 }  // namespace lipwalk::config::schema

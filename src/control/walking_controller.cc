@@ -27,6 +27,13 @@ Eigen::Quaterniond HeadingOrientation(double heading_rad) {
   return Eigen::Quaterniond(Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()));
 }
 
+// The IK integrates over the one control period.
+ik::IkSettings IkSettingsFor(const WalkingSettings& settings) {
+  ik::IkSettings ik = settings.ik;
+  ik.dt_s = settings.control_period_s;
+  return ik;
+}
+
 Eigen::Matrix2d HeadingRotation(double heading_rad) {  // R_WH in the horizontal plane
   return Eigen::Rotation2Dd(heading_rad).toRotationMatrix();
 }
@@ -41,19 +48,19 @@ WalkingController::WalkingController(const robot::RobotModel& model,
       qvel_desired_previous_(Eigen::VectorXd::Zero(model.nv())),
       qacc_desired_(Eigen::VectorXd::Zero(model.nv())),
       feedforward_(Eigen::VectorXd::Zero(model.nv())),
-      lip_params_{settings.com_height_m, settings.step_time_s},
+      lip_params_{settings.gait.com_height_m, settings.gait.step_time_s},
       step_map_(lip::StepToStepMap(lip_params_)),
-      sagittal_K_(lip::MakeGain(lip_params_, settings.sagittal_gain)),
-      frontal_K_(lip::MakeGain(lip_params_, settings.frontal_gain)),
+      sagittal_K_(lip::MakeGain(lip_params_, settings.footstep.Gain(settings.footstep.sagittal_gain))),
+      frontal_K_(lip::MakeGain(lip_params_, settings.footstep.Gain(settings.footstep.frontal_gain))),
       kinematics_(model),
-      ik_(model, settings.ik),
+      ik_(model, IkSettingsFor(settings)),
       sagittal_regulator_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
       frontal_regulator_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
       qpos_(Eigen::VectorXd::Zero(model.nq())),
       qvel_(Eigen::VectorXd::Zero(model.nv())),
       qpos_reference_(Eigen::VectorXd::Zero(model.nq())),
       sagittal_law_(lip::SagittalFootstepLaw::Make(lip_params_, 0.0)),
-      frontal_law_(lip::FrontalFootstepLaw::Make(lip_params_, 0.0, settings.step_width_m)) {
+      frontal_law_(lip::FrontalFootstepLaw::Make(lip_params_, 0.0, settings.gait.step_width_m)) {
   if (model.nu() != kActuatorCount) {
     throw InputError("walking controller: the model has " + std::to_string(model.nu()) +
                      " actuators, expected " + std::to_string(kActuatorCount));
@@ -62,9 +69,9 @@ WalkingController::WalkingController(const robot::RobotModel& model,
   sagittal_regulator_.hidden_last_step = sagittal_regulator_.hidden_this_step;
   frontal_regulator_.hidden_this_step = sagittal_regulator_.hidden_this_step;
   frontal_regulator_.hidden_last_step = sagittal_regulator_.hidden_this_step;
-  swing_.clearance_m = settings.swing_clearance_m;
-  swing_.landing_z_m = -settings.landing_depth_m;
-  swing_.duration_s = settings.step_time_s;
+  swing_.clearance_m = settings.gait.swing_clearance_m;
+  swing_.landing_z_m = -settings.gait.landing_depth_m;
+  swing_.duration_s = settings.gait.step_time_s;
 }
 
 bool WalkingController::LoadMeasurement(const Measurement& m) {
@@ -106,7 +113,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
       for (int a = 0; a < kActuatorCount; ++a) {
         const double rate = measurement.joint_velocity_radps(a);
         torque_.torque_Nm(a) =
-            std::isfinite(rate) ? -settings_.damping_mode_kd_Nms_per_rad * rate : 0.0;
+            std::isfinite(rate) ? -settings_.pd.damping_mode_kd_Nms_per_rad * rate : 0.0;
       }
     }
     return torque_;
@@ -114,7 +121,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   telemetry_.consecutive_invalid_measurements = 0;
   if (telemetry_.mode == GaitMode::kDamping) {
     for (int a = 0; a < kActuatorCount; ++a) {
-      torque_.torque_Nm(a) = -settings_.damping_mode_kd_Nms_per_rad * measured_qdot_(a);
+      torque_.torque_Nm(a) = -settings_.pd.damping_mode_kd_Nms_per_rad * measured_qdot_(a);
     }
     return torque_;
   }
@@ -129,15 +136,15 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   time_s_ = measurement.time_s - start_time_s_;
   UpdateCommand(command);
 
-  if (telemetry_.mode == GaitMode::kStanding && time_s_ >= settings_.stand_s) StartStepping();
+  if (telemetry_.mode == GaitMode::kStanding && time_s_ >= settings_.gait.stand_s) StartStepping();
   if (telemetry_.mode == GaitMode::kStepping) {
-    telemetry_.time_in_step_s += settings_.control_dt_s;
-    time_since_touchdown_s_ += settings_.control_dt_s;
-    const double phase = telemetry_.time_in_step_s / settings_.step_time_s;
+    telemetry_.time_in_step_s += settings_.control_period_s;
+    time_since_touchdown_s_ += settings_.control_period_s;
+    const double phase = telemetry_.time_in_step_s / settings_.gait.step_time_s;
     const Side swing = robot::Other(telemetry_.stance);
     const bool contact = foot_contact_[static_cast<int>(swing)];
-    if ((contact && phase >= settings_.touchdown_min_phase) ||
-        phase >= settings_.late_touchdown_phase) {
+    if ((contact && phase >= settings_.gait.touchdown_min_phase) ||
+        phase >= settings_.gait.late_touchdown_phase) {
       if (!contact) ++telemetry_.late_touchdowns;
       SwitchStance();
       if (stop_requested_) ++steps_since_stop_;
@@ -158,7 +165,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   // The IK integrates the actuated joints from the reference (or the measurement); the floating
   // base always from the measurement.
   qpos_reference_ = qpos_;
-  if (settings_.reference_integration == ReferenceIntegration::kPreviousReference) {
+  if (settings_.pd.reference_integration == ReferenceIntegration::kPreviousReference) {
     for (int a = 0; a < kActuatorCount; ++a) {
       qpos_reference_(model_->actuated(a).qpos_address) = joint_reference_(a);
     }
@@ -172,7 +179,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
 }
 
 void WalkingController::UpdateCommand(const WalkCommand& command) {
-  const double walk_start_s = settings_.stand_s + settings_.step_in_place_s;
+  const double walk_start_s = settings_.gait.stand_s + settings_.gait.step_in_place_s;
   // The envelope first: clamp and count.
   const CommandEnvelope& envelope = settings_.envelope;
   telemetry_.command_requested = command;
@@ -189,15 +196,15 @@ void WalkingController::UpdateCommand(const WalkCommand& command) {
     ++telemetry_.command_clamps;
   }
   WalkCommand wanted = time_s_ >= walk_start_s && !stop_requested_ ? bounded : WalkCommand{};
-  const double max_change = envelope.acceleration_limit_mps2 * settings_.control_dt_s;
+  const double max_change = envelope.acceleration_mps2 * settings_.control_period_s;
   WalkCommand& applied = telemetry_.command_applied;
   applied.vx_mps += std::clamp(wanted.vx_mps - applied.vx_mps, -max_change, max_change);
   applied.vy_mps += std::clamp(wanted.vy_mps - applied.vy_mps, -max_change, max_change);
-  const double max_yaw_change = envelope.yaw_acceleration_limit_radps2 * settings_.control_dt_s;
+  const double max_yaw_change = envelope.yaw_acceleration_radps2 * settings_.control_period_s;
   applied.yaw_rate_radps += std::clamp(wanted.yaw_rate_radps - applied.yaw_rate_radps,
                                        -max_yaw_change, max_yaw_change);
   if (telemetry_.mode == GaitMode::kStepping) {
-    telemetry_.heading_rad += applied.yaw_rate_radps * settings_.control_dt_s;
+    telemetry_.heading_rad += applied.yaw_rate_radps * settings_.control_period_s;
   }
 }
 
@@ -206,16 +213,16 @@ void WalkingController::StartStepping() {
   telemetry_.stance = Side::kLeft;
   // Standing between the feet, the CoM is half a width from either foot with no velocity: the
   // mid-step turning point of the P2 orbit. Start there, half-way through a left stance.
-  step_start_offset_s_ = 0.5 * settings_.step_time_s;
+  step_start_offset_s_ = 0.5 * settings_.gait.step_time_s;
   telemetry_.time_in_step_s = step_start_offset_s_;
   time_since_touchdown_s_ = 1.0;  // the stance leg is already loaded: no Kd ramp
   swing_target_frozen_ = false;
   swing_.liftoff_W = kinematics_.site_pose(model_->sole_site(Side::kRight)).position_W;
-  swing_.duration_s = settings_.step_time_s - step_start_offset_s_;
+  swing_.duration_s = settings_.gait.step_time_s - step_start_offset_s_;
 }
 
 double WalkingController::TimeToTouchdown_s() const {
-  return std::max(0.0, settings_.step_time_s - telemetry_.time_in_step_s);
+  return std::max(0.0, settings_.gait.step_time_s - telemetry_.time_in_step_s);
 }
 
 double WalkingController::HeadingAhead_rad(double lookahead_s) const {
@@ -225,12 +232,12 @@ double WalkingController::HeadingAhead_rad(double lookahead_s) const {
 Eigen::Vector2d WalkingController::LipVelocity() const {
   const Eigen::Vector3d stance_W =
       kinematics_.site_pose(model_->sole_site(telemetry_.stance)).position_W;
-  if (settings_.velocity_source == VelocitySource::kComVelocity) {
+  if (settings_.footstep.velocity_source == VelocitySource::kComVelocity) {
     return kinematics_.com_velocity_W().head<2>();
   }
   // ALIP: L about the contact point = m z0 (v_x, v_y) rotated: L_y = m z v_x, L_x = -m z v_y.
   const Eigen::Vector3d momentum_W = kinematics_.angular_momentum_about_W(stance_W);
-  const double scale = 1.0 / (model_->total_mass_kg() * settings_.com_height_m);
+  const double scale = 1.0 / (model_->total_mass_kg() * settings_.gait.com_height_m);
   return Eigen::Vector2d(momentum_W.y() * scale, -momentum_W.x() * scale);
 }
 
@@ -272,12 +279,13 @@ void WalkingController::SwitchStance() {
   // width hit its clamp on most ticks. Measured at 0 m/s, 20 s: footstep clamps 8564 -> 0,
   // mean lateral ||e|| after 10 s 0.13 -> 0.03.)
   const double mirror_previous = telemetry_.stance == Side::kLeft ? 1.0 : -1.0;
-  if (settings_.adapt_sagittal) {
-    const Eigen::Vector2d weighted_error = settings_.sagittal_error_weights.cwiseProduct(
-        settings_.sagittal_error_weights.cwiseProduct(telemetry_.last_error_x));
+  if (settings_.footstep.sagittal.adapt) {
+    const Eigen::Map<const Eigen::Vector2d> weights(settings_.footstep.sagittal_error_weights.data());
+    const Eigen::Vector2d weighted_error =
+        weights.cwiseProduct(weights.cwiseProduct(telemetry_.last_error_x));
     Learn(&sagittal_regulator_, weighted_error, 1.0);
   }
-  if (settings_.adapt_frontal) {
+  if (settings_.footstep.frontal.adapt) {
     Learn(&frontal_regulator_, telemetry_.last_error_y, mirror_previous);
   }
 
@@ -290,7 +298,7 @@ void WalkingController::SwitchStance() {
   swing_target_frozen_ = false;
   const Side new_swing = robot::Other(telemetry_.stance);
   swing_.liftoff_W = kinematics_.site_pose(model_->sole_site(new_swing)).position_W;
-  swing_.duration_s = settings_.step_time_s;
+  swing_.duration_s = settings_.gait.step_time_s;
   // The new swing ankle was limp: its reference restarts from where it is.
   for (int j : {robot::kAnklePitch, robot::kAnkleRoll}) {
     joint_reference_(model_->leg(new_swing, static_cast<robot::LegJoint>(j)).actuator_id) =
@@ -306,7 +314,7 @@ void WalkingController::PlanStep() {
   // The LIP planes are those of the heading frame H: sagittal along the heading, frontal across,
   // at the heading of the step being planned (see WalkingSettings::turn_lookahead_steps).
   const Eigen::Matrix2d R_WH = HeadingRotation(HeadingAhead_rad(
-      TimeToTouchdown_s() + settings_.turn_lookahead_steps * settings_.step_time_s));
+      TimeToTouchdown_s() + settings_.gait.turn_lookahead_steps * settings_.gait.step_time_s));
   const Eigen::Vector2d com_rel =
       R_WH.transpose() * (kinematics_.com_position_W() - stance_W).head<2>();
   const Eigen::Vector2d velocity = R_WH.transpose() * LipVelocity();
@@ -318,38 +326,38 @@ void WalkingController::PlanStep() {
   const WalkCommand& command = telemetry_.command_applied;
   sagittal_law_ = lip::SagittalFootstepLaw::Make(lip_params_, command.vx_mps, sagittal_K_);
   frontal_law_ = lip::FrontalFootstepLaw::Make(lip_params_, command.vy_mps,
-                                               settings_.step_width_m, frontal_K_);
+                                               settings_.gait.step_width_m, frontal_K_);
   telemetry_.x_star = sagittal_law_.x_star;
   telemetry_.y_star = frontal_law_.Target(lip_stance);
 
-  const double phase = telemetry_.time_in_step_s / settings_.step_time_s;
-  if (phase >= settings_.swing_target_freeze_phase) swing_target_frozen_ = true;
+  const double phase = telemetry_.time_in_step_s / settings_.gait.step_time_s;
+  if (phase >= settings_.gait.swing_target_freeze_phase) swing_target_frozen_ = true;
   if (!swing_target_frozen_) {
     const double mirror = stance == Side::kLeft ? -1.0 : 1.0;
     telemetry_.phi_x_m =
-        Regulate(&sagittal_regulator_, settings_.adapt_sagittal, telemetry_.x_pre, 1.0);
+        Regulate(&sagittal_regulator_, settings_.footstep.sagittal.adapt, telemetry_.x_pre, 1.0);
     telemetry_.phi_y_m =
-        Regulate(&frontal_regulator_, settings_.adapt_frontal, telemetry_.y_pre, mirror);
+        Regulate(&frontal_regulator_, settings_.footstep.frontal.adapt, telemetry_.y_pre, mirror);
     double u_x = sagittal_law_.Placement(telemetry_.x_pre, telemetry_.phi_x_m);
     double u_y = frontal_law_.Placement(telemetry_.y_pre, lip_stance, telemetry_.phi_y_m);
     // Keep the step inside what the legs can reach without crossing: the left foot lands to the
     // left of the right one and vice versa. Every clamp is counted.
-    const double max_len = settings_.max_step_length_m;
+    const double max_len = settings_.footstep.max_step_length_m;
     const double u_x_clamped = std::clamp(u_x, -max_len, max_len);
     const double lateral_sign = stance == Side::kRight ? 1.0 : -1.0;
     const double u_y_clamped =
-        lateral_sign * std::clamp(lateral_sign * u_y, settings_.min_step_width_m,
-                                  settings_.max_step_width_m);
+        lateral_sign * std::clamp(lateral_sign * u_y, settings_.footstep.min_step_width_m,
+                                  settings_.footstep.max_step_width_m);
     if (u_x_clamped != u_x || u_y_clamped != u_y || !std::isfinite(u_x) || !std::isfinite(u_y)) {
       ++telemetry_.footstep_clamps;
     }
     telemetry_.u_x_m = std::isfinite(u_x_clamped) ? u_x_clamped : 0.0;
     telemetry_.u_y_m =
-        std::isfinite(u_y_clamped) ? u_y_clamped : lateral_sign * settings_.step_width_m;
+        std::isfinite(u_y_clamped) ? u_y_clamped : lateral_sign * settings_.gait.step_width_m;
   }
   swing_.target_xy_W =
       stance_W.head<2>() + R_WH * Eigen::Vector2d(telemetry_.u_x_m, telemetry_.u_y_m);
-  swing_.landing_z_m = stance_W.z() - settings_.landing_depth_m;
+  swing_.landing_z_m = stance_W.z() - settings_.gait.landing_depth_m;
   telemetry_.swing_target_W =
       Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);
 }
@@ -371,11 +379,11 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
   // Horizontally the CoM is the pendulum's: foot placement, not the IK, steers it. The task only
   // asks the body to keep moving as the LIP does, and holds the height z0 over the stance foot.
   targets->com_position_W = com_W;
-  targets->com_position_W.z() = telemetry_.stance_foot_W.z() + settings_.com_height_m;
+  targets->com_position_W.z() = telemetry_.stance_foot_W.z() + settings_.gait.com_height_m;
   targets->com_velocity_W = Eigen::Vector3d(telemetry_.lip_x.y(), telemetry_.lip_y.y(), 0.0);
   const double swing_t_s = telemetry_.time_in_step_s - step_start_offset_s_;
   trajectory::SwingSample sample = swing_.Evaluate(swing_t_s);
-  const double finish = std::clamp(settings_.swing_horizontal_finish_phase, 0.5, 1.0);
+  const double finish = std::clamp(settings_.gait.swing_horizontal_finish_phase, 0.5, 1.0);
   if (finish < 1.0) {
     trajectory::SwingTrajectory horizontal = swing_;
     horizontal.duration_s = finish * swing_.duration_s;
@@ -395,11 +403,11 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
 
 void WalkingController::IntegrateReferences(const Eigen::VectorXd& qvel_desired,
                                             const JointVector& q) {
-  const double dt = settings_.control_dt_s;
-  const double max_offset = settings_.max_reference_offset_rad;
+  const double dt = settings_.control_period_s;
+  const double max_offset = settings_.pd.max_reference_offset_rad;
   for (int a = 0; a < kActuatorCount; ++a) {
     const robot::JointIndex& joint = model_->actuated(a);
-    const double base = settings_.reference_integration == ReferenceIntegration::kMeasured
+    const double base = settings_.pd.reference_integration == ReferenceIntegration::kMeasured
                             ? q(a)
                             : joint_reference_(a);
     double reference = base + dt * qvel_desired(joint.dof_address);
@@ -422,14 +430,14 @@ void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired) 
   // Desired acceleration: the low-passed rate of change of the IK's velocity (the QP solution
   // is re-solved from the measured state every tick, so its raw difference is noisy).
   if (has_previous_qvel_desired_) {
-    const double dt = settings_.control_dt_s;
-    const double alpha = dt / (dt + std::max(0.0, settings_.feedforward_acceleration_filter_s));
+    const double dt = settings_.control_period_s;
+    const double alpha = dt / (dt + std::max(0.0, settings_.pd.feedforward_acceleration_filter_s));
     qacc_desired_ += alpha * ((qvel_desired - qvel_desired_previous_) / dt - qacc_desired_);
   }
   qvel_desired_previous_ = qvel_desired;
   has_previous_qvel_desired_ = true;
   feedforward_.setZero();
-  if (!settings_.swing_feedforward || telemetry_.mode != GaitMode::kStepping) return;
+  if (!settings_.pd.swing_feedforward || telemetry_.mode != GaitMode::kStepping) return;
   const mjModel& m = model_->mj();
   mjData& d = dynamics_data_.mj();
   for (int i = 0; i < m.nq; ++i) d.qpos[i] = qpos_(i);
@@ -443,7 +451,7 @@ void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired) 
   // For the swing leg's joints (no contact on that leg) these rows are exactly the torques that
   // realize qddot_d given the base's motion; the stance leg's rows would need the contact force.
   mj_rne(&m, &d, 1, d.qfrc_inverse);
-  for (int i = 0; i < m.nv; ++i) feedforward_(i) = settings_.feedforward_scale * d.qfrc_inverse[i];
+  for (int i = 0; i < m.nv; ++i) feedforward_(i) = settings_.pd.feedforward_scale * d.qfrc_inverse[i];
 }
 
 const JointGains& WalkingController::GainsFor(int actuator) const {
@@ -451,15 +459,15 @@ const JointGains& WalkingController::GainsFor(int actuator) const {
     for (int j = 0; j < robot::kLegJointCount; ++j) {
       if (model_->leg(side, static_cast<robot::LegJoint>(j)).actuator_id != actuator) continue;
       switch (j) {
-        case robot::kHipRoll: return settings_.hip_roll;
-        case robot::kHipYaw: return settings_.hip_yaw;
-        case robot::kHipPitch: return settings_.hip_pitch;
-        case robot::kKnee: return settings_.knee;
-        default: return settings_.ankle;
+        case robot::kHipRoll: return settings_.pd.hip_roll;
+        case robot::kHipYaw: return settings_.pd.hip_yaw;
+        case robot::kHipPitch: return settings_.pd.hip_pitch;
+        case robot::kKnee: return settings_.pd.knee;
+        default: return settings_.pd.ankle;
       }
     }
   }
-  return settings_.arm;
+  return settings_.pd.arm;
 }
 
 void WalkingController::ComputeTorques(const Eigen::VectorXd& qvel_desired, const JointVector& q,
@@ -469,8 +477,8 @@ void WalkingController::ComputeTorques(const Eigen::VectorXd& qvel_desired, cons
   // Right after touchdown the Kd term reacts to the impact and kicks the new stance leg into its
   // torque limits; ramping Kd in over a few milliseconds removes the bounce.
   const double kd_ramp =
-      settings_.stance_kd_ramp_s > 0.0
-          ? std::min(1.0, time_since_touchdown_s_ / settings_.stance_kd_ramp_s)
+      settings_.pd.stance_kd_ramp_s > 0.0
+          ? std::min(1.0, time_since_touchdown_s_ / settings_.pd.stance_kd_ramp_s)
           : 1.0;
   for (int a = 0; a < kActuatorCount; ++a) {
     const robot::JointIndex& joint = model_->actuated(a);

@@ -16,6 +16,7 @@
 
 #include "adaptation/neural_regulator.h"
 #include "control/robot_io.h"
+#include "control/walking_settings.h"
 #include "ik/qp_ik.h"
 #include "lip/footstep_controller.h"
 #include "lip/lip_model.h"
@@ -25,126 +26,6 @@
 #include "trajectory/swing_trajectory.h"
 
 namespace lipwalk::control {
-
-struct JointGains {
-  double kp_Nm_per_rad = 0.0;
-  double kd_Nms_per_rad = 0.0;
-};
-
-enum class VelocitySource {
-  kAngularMomentum,  // ALIP: L about the contact point / (m z0); smooth under leg swing
-  kComVelocity,      // the CoM velocity itself; jumps when the 12.9 kg leg swings
-};
-
-enum class ReferenceIntegration {
-  kPreviousReference,  // q_d <- q_d + dt qdot_d, re-synchronized at stance switches
-  kMeasured,           // q_d = q + dt qdot_d (the paper's text)
-};
-
-// The command envelope: a command outside it (or not finite: taken as 0) is clamped to it
-// before the rate limit, and every tick that needed the clamp is counted
-// (ControllerTelemetry::command_clamps); the walk runner prints one warning line per run.
-// The defaults are the largest commands `lipwalk experiment envelope` walked for 20 s, each
-// ramped to at these rate limits from stepping in place, with every smaller command walked too
-// (README, "Speed envelope"): forward 1.0 (1.1 fell), backward 0.8 (0.9 fell), sideways 0.6 and
-// yaw rate 1.0 (the largest tried), also 1.0 rad/s while walking at 0.5 m/s. Combinations beyond
-// those (say vx 1.0 with vy 0.6) were not swept.
-struct CommandEnvelope {
-  double max_forward_mps = 1.0;
-  double max_backward_mps = 0.8;   // |vx| for vx < 0
-  double max_lateral_mps = 0.6;    // |vy|
-  double max_yaw_rate_radps = 1.0;
-  double acceleration_limit_mps2 = 0.5;      // rate limit on vx and vy
-  double yaw_acceleration_limit_radps2 = 1.0;
-};
-
-struct WalkingSettings {
-  double control_dt_s = 0.001;
-  // Gait and LIP template.
-  double step_time_s = 0.3;
-  double step_width_m = 0.22;
-  double com_height_m = 0.95;
-  double swing_clearance_m = 0.09;
-  double landing_depth_m = 0.003;
-  // Earliest contact-triggered switch, fraction of T. At 0.6 the swing foot's first contact
-  // (~0.83 T, while it was still 4-5 cm short of its target and the LIP prediction assumed T)
-  // ended the step: every step landed ~4 cm off the plan in the same direction, a mismatch
-  // xi = B * 4 cm that the deadbeat law turns into a -0.17 m/s bias, and the early load of a
-  // still-moving leg saturated the hips. Waiting for 0.95 T lets the foot finish its motion
-  // (a brief double support) and keeps the step time at what the LIP plans with.
-  double touchdown_min_phase = 0.95;
-  double late_touchdown_phase = 1.3;  // switch without contact at this fraction of T
-  double swing_target_freeze_phase = 0.85;  // the landing point stops moving after this phase
-  // The swing foot's horizontal motion runs on a faster clock than its vertical one and reaches
-  // the landing point at this fraction of the swing; the last part of the swing only lowers the
-  // foot. The foot then arrives over its target before it can touch (it touched at ~0.83 T
-  // while still 4-5 cm short), and the sideways / fore-aft motion is over before the impact.
-  // 0.85 rather than 0.7: a faster swing is a larger yaw reaction on the stance foot (the leg
-  // accelerates forward 0.2 m beside it); ramping to 1.0 m/s at 0.1 m/s^2, 0.7 fell at 14.9 s
-  // and 0.85 walked 70 s (both with hip yaw 600/30).
-  double swing_horizontal_finish_phase = 0.85;
-  double stand_s = 1.0;
-  double step_in_place_s = 2.0;
-  // While turning, the step is planned (LIP state, targets, placement) in the heading frame of
-  // touchdown plus this many steps: the CoM velocity keeps its world direction through a stance
-  // while the heading turns by yaw_rate * T, so a step planned in the heading of the moment
-  // leaves a lateral velocity error of about -v sin(yaw_rate T) every step. Half a step past
-  // touchdown is the mean heading of the next stance. Measured at vx 0.5, 1 rad/s (mean vy in the
-  // heading frame over 10 s): the heading now -0.131 m/s, at touchdown (0) -0.099, 0.5 -0.023,
-  // 1.0 +0.052.
-  double turn_lookahead_steps = 0.5;
-  CommandEnvelope envelope;
-  // Footstep control.
-  // Sagittal adaptation on by default: the template alone (with the defaults below) walks at
-  // -0.035 m/s for a 0 command and 0.106 m/s for 0.2 (the deadbeat law leaves
-  // e_inf = (I + A + BK) xi for the robot/LIP mismatch xi); with the regulator: -0.003 / 0.156 /
-  // 0.208 / 0.261 / 0.313 m/s for 0 / 0.15 / 0.2 / 0.25 / 0.3 (last 10 s of 20 s segments).
-  bool adapt_sagittal = true;
-  bool adapt_frontal = true;
-  // Weights (on p, on v) of the sagittal pre-impact error the regulator descends, |diag(w) e|^2.
-  // One correction per step cannot null both components of a mismatch outside span(B); the
-  // compromise of equal weights left a -0.006 m/s walk with a zero command (0.36 m a minute).
-  // Measured at a zero command over 40 s: (1, 1) -0.0055 m/s, (0, 1) -0.012, (1, 0) +0.077,
-  // (1.1, 1) -0.004, (1.2, 1) -0.003 m/s.
-  Eigen::Vector2d sagittal_error_weights{1.2, 1.0};
-  VelocitySource velocity_source = VelocitySource::kAngularMomentum;
-  lip::StepGainConfig sagittal_gain;  // deadbeat (the paper) unless LQR is chosen
-  lip::StepGainConfig frontal_gain;
-  // phi_max 0.10 m: the sagittal mismatch to cancel is about 5-8 cm per step at 0.2-0.3 m/s
-  // (0.05 capped the correction: 0.12 m/s for a 0.2 command).
-  adaptation::RegulatorConfig regulator = [] {
-    adaptation::RegulatorConfig config;
-    config.phi_max_m = 0.10;
-    return config;
-  }();
-  double max_step_length_m = 0.6;
-  double min_step_width_m = 0.08;
-  double max_step_width_m = 0.5;
-  // Inverse kinematics and joint control.
-  ik::IkSettings ik;
-  ReferenceIntegration reference_integration = ReferenceIntegration::kPreviousReference;
-  double max_reference_offset_rad = 0.5;
-  JointGains hip_roll{500, 100};
-  // Hip yaw 600/30, not 300/10: the hip yaws hold the torso's yaw against the swing leg's
-  // reaction. With 300/10 the torso yawed +-0.2 rad each step at 0.8 m/s, the swing foot landed
-  // 0.2 rad off its heading and the stance foot slipped 0.13 rad in yaw per step; the ramp to
-  // 1.2 m/s fell at 13.3 s (600/30: +-0.08 rad, 0.06 rad landing, 0.06 rad slip, at 8-9 s).
-  JointGains hip_yaw{600, 30};
-  JointGains hip_pitch{600, 100};
-  JointGains knee{600, 100};
-  JointGains ankle{200, 5};
-  JointGains arm{100, 10};
-  double stance_kd_ramp_s = 0.015;
-  // Feed-forward torque of the swing leg (and, while standing, of nothing): the rows of the
-  // inverse dynamics M(q) qddot_d + c(q, qdot) for the swing leg's joints, qddot_d the low-passed
-  // rate of change of the IK's qdot_d. Without it the PD alone must produce the torque that
-  // accelerates the 12.9 kg leg and holds it against gravity: at Kp 600 that costs about 0.05 rad
-  // of hip lag, 4-5 cm at the foot, and an early (and forward) touchdown.
-  bool swing_feedforward = true;
-  double feedforward_acceleration_filter_s = 0.01;  // time constant of the qddot_d low-pass
-  double feedforward_scale = 1.0;
-  double damping_mode_kd_Nms_per_rad = 20.0;
-};
 
 // Velocities in the heading frame H (x forward along the commanded heading, z up), yaw rate
 // about z.

@@ -18,6 +18,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "common/settings.h"
 #include "qp/dense_qp.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
@@ -27,6 +28,14 @@ namespace lipwalk::ik {
 struct TaskWeight {
   double weight = 0.0;      // relative importance (dimensionless)
   double gain_per_s = 0.0;  // feedback gain on the task error (1/s)
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    f.Flow();
+    f.Number("weight", &TaskWeight::weight, settings::Closed(0.0, 1e6), "task weight");
+    f.Number("gain_per_s", &TaskWeight::gain_per_s, settings::Closed(0.0, 1000.0),
+             "feedback gain on the task error");
+  }
 };
 
 struct IkSettings {
@@ -41,6 +50,23 @@ struct IkSettings {
   TaskWeight arm_posture{1.0, 5.0};    // the arms, held at their nominal angles
   double damping = 1e-3;               // Tikhonov term on qdot_d
   int max_qp_iterations = 200;
+
+  // dt_s is not a key: the controller sets it from the one control period.
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = IkSettings;
+    f.Section("com_height", &S::com_height, "CoM height over the stance foot");
+    f.Section("com_horizontal", &S::com_horizontal, "CoM horizontal, walking");
+    f.Section("com_horizontal_standing", &S::com_horizontal_standing,
+              "CoM horizontal, standing");
+    f.Section("torso_orientation", &S::torso_orientation, "torso upright, along the heading");
+    f.Section("swing_position", &S::swing_position, "swing foot position");
+    f.Section("swing_orientation", &S::swing_orientation, "swing foot orientation");
+    f.Section("posture", &S::posture, "leg joints toward the nominal posture");
+    f.Section("arm_posture", &S::arm_posture, "arm joints toward the nominal posture");
+    f.Number("damping", &S::damping, settings::Closed(0.0, 1e6), "weight on |qdot_d|^2");
+    f.Int("max_qp_iterations", &S::max_qp_iterations, 1, 100000, "QP iteration limit");
+  }
 };
 
 // What the IK is asked to do in one tick. All quantities in the world frame W.

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 
+#include "common/settings.h"
 #include "lip/hlip.h"
 #include "lip/lip_model.h"
 
@@ -36,6 +37,11 @@ LqrSolution SolveStepLqr(const StepToStep& map, const Eigen::Matrix2d& Q, double
 Eigen::RowVector2d LqrGain(const StepToStep& map, const Eigen::Matrix2d& Q, double R);
 
 enum class StepGainKind { kDeadbeat, kLqr };
+inline const settings::Names<StepGainKind>& StepGainKindNames() {
+  static const settings::Names<StepGainKind> names = {{"deadbeat", StepGainKind::kDeadbeat},
+                                                      {"lqr", StepGainKind::kLqr}};
+  return names;
+}
 
 // The gain of one plane. The LQR weights (ignored by kDeadbeat) are Q = diag(q_position,
 // q_velocity) on the pre-impact error and R = r_placement on the placement deviation; only their

@@ -64,7 +64,7 @@ std::vector<WalkOutcome> RunWalks(const std::vector<WalkJob>& jobs, int threads,
                                                      const control::ControllerTelemetry& t) {
             // on_tick runs after the physics step: the push began at the tick that ended here.
             if (outcome.push_stance == '?' && d.time >= push_t + 1e-9) {
-              outcome.push_phase = t.time_in_step_s / job.settings.step_time_s;
+              outcome.push_phase = t.time_in_step_s / job.settings.gait.step_time_s;
               outcome.push_stance = t.stance == robot::Side::kLeft ? 'L' : 'R';
             }
           };

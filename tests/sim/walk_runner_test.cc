@@ -184,8 +184,8 @@ TEST(WalkRunnerTest, HoldsItsHeadingWalkingAtHalfAMetrePerSecond) {
 // issue 7): the LQR footstep gain on both planes walks at the commanded speed like deadbeat.
 TEST(WalkRunnerTest, LqrFootstepGainWalksTheCommandedSpeed) {
   control::WalkingSettings settings;
-  settings.sagittal_gain.kind = lip::StepGainKind::kLqr;
-  settings.frontal_gain.kind = lip::StepGainKind::kLqr;
+  settings.footstep.sagittal_gain = lip::StepGainKind::kLqr;
+  settings.footstep.frontal_gain = lip::StepGainKind::kLqr;
   ExpectWalksTheCommand(Scenario(20.0, 0.3, 0.0), settings);
 }
 
@@ -195,7 +195,7 @@ TEST(WalkRunnerTest, LqrFootstepGainWalksTheCommandedSpeed) {
 // 0.154 / 0.260 / 0.313.
 TEST(WalkRunnerTest, SagittalAdaptationReducesTheSteadySpeedError) {
   control::WalkingSettings without;
-  without.adapt_sagittal = false;
+  without.footstep.sagittal.adapt = false;
   const WalkSummary adapted = RunWalk(Scenario(20.0, 0.3, 0.0), {}, {});
   const WalkSummary template_only = RunWalk(Scenario(20.0, 0.3, 0.0), without, {});
   ASSERT_FALSE(adapted.fell) << "fell at " << adapted.fall_time_s;

@@ -1,0 +1,259 @@
+#pragma once
+// Every tunable of the walking controller, one struct per stage, each declaring its fields once
+// (key, allowed values, meaning; the default is the member's initializer). These structs are the
+// configuration: src/config reads and writes them as the YAML sections of the same names, and
+// the stages read them as they are. The why of each value is in docs/tuning.md.
+
+#include <array>
+#include <cstdint>
+
+#include "adaptation/neural_regulator.h"
+#include "common/settings.h"
+#include "ik/qp_ik.h"
+#include "lip/step_gains.h"
+
+namespace lipwalk::control {
+
+using settings::Closed;
+using settings::OpenClosed;
+
+// Step timing, the LIP template and the swing foot's path.
+struct GaitSettings {
+  double step_time_s = 0.3;
+  double step_width_m = 0.22;
+  double com_height_m = 0.95;  // LIP z0
+  double swing_clearance_m = 0.09;
+  double landing_depth_m = 0.003;  // the swing target ends this far below the stance foot
+  // Waits for the swing foot to finish its motion: switching at the first contact (~0.83 T)
+  // landed every step short, a constant mismatch the deadbeat law turns into a speed error.
+  double touchdown_min_phase = 0.95;
+  double late_touchdown_phase = 1.3;
+  double swing_target_freeze_phase = 0.85;
+  // The horizontal motion ends early so that the foot is over its target before it can touch.
+  double swing_horizontal_finish_phase = 0.85;
+  double stand_s = 1.0;
+  double step_in_place_s = 2.0;
+  // The CoM velocity keeps its world direction through a stance while the heading turns: plan in
+  // the heading half a step past touchdown (the mean heading of the next stance).
+  double turn_lookahead_steps = 0.5;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = GaitSettings;
+    f.Number("step_time_s", &S::step_time_s, Closed(0.2, 0.6), "step duration T");
+    f.Number("step_width_m", &S::step_width_m, Closed(0.1, 0.4), "nominal step width");
+    f.Number("com_height_m", &S::com_height_m, Closed(0.6, 1.1), "LIP height z0");
+    f.Number("swing_clearance_m", &S::swing_clearance_m, Closed(0.02, 0.25), "swing apex");
+    f.Number("landing_depth_m", &S::landing_depth_m, Closed(0.0, 0.03),
+             "swing target below the stance foot");
+    f.Number("touchdown_min_phase", &S::touchdown_min_phase, Closed(0.3, 1.0),
+             "earliest switch on contact, x T");
+    f.Number("late_touchdown_phase", &S::late_touchdown_phase, Closed(1.0, 2.0),
+             "switch anyway, x T");
+    f.Number("swing_target_freeze_phase", &S::swing_target_freeze_phase, Closed(0.3, 1.0),
+             "the landing point stops moving, x T");
+    f.Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase,
+             Closed(0.3, 1.0), "swing foot's horizontal motion done at, x T");
+    f.Number("stand_s", &S::stand_s, Closed(0.0, 10.0), "balance before stepping");
+    f.Number("step_in_place_s", &S::step_in_place_s, Closed(0.0, 30.0),
+             "stepping in place before the command");
+    f.Number("turn_lookahead_steps", &S::turn_lookahead_steps, Closed(0.0, 2.0),
+             "turning: steps planned in the heading of touchdown + this x T");
+  }
+};
+
+// Commands outside the envelope (or not finite: taken as 0) are clamped, counted and warned
+// about; changes are rate limited. Defaults: the largest commands `lipwalk experiment envelope`
+// walked 20 s, each ramped to at these rate limits.
+struct CommandEnvelope {
+  double max_forward_mps = 1.0;
+  double max_backward_mps = 0.8;  // |vx| for vx < 0
+  double max_lateral_mps = 0.6;   // |vy|
+  double max_yaw_rate_radps = 1.0;
+  double acceleration_mps2 = 0.5;  // rate limit on vx and vy
+  double yaw_acceleration_radps2 = 1.0;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = CommandEnvelope;
+    f.Number("max_forward_mps", &S::max_forward_mps, Closed(0.0, 1.5), "largest vx");
+    f.Number("max_backward_mps", &S::max_backward_mps, Closed(0.0, 1.5), "largest -vx");
+    f.Number("max_lateral_mps", &S::max_lateral_mps, Closed(0.0, 0.6), "largest |vy|");
+    f.Number("max_yaw_rate_radps", &S::max_yaw_rate_radps, Closed(0.0, 1.0),
+             "largest |yaw rate|");
+    f.Number("acceleration_mps2", &S::acceleration_mps2, Closed(0.01, 5.0),
+             "rate limit on vx and vy");
+    f.Number("yaw_acceleration_radps2", &S::yaw_acceleration_radps2, Closed(0.01, 10.0),
+             "rate limit on the yaw rate");
+  }
+};
+
+enum class VelocitySource {
+  kAngularMomentum,  // ALIP: L about the contact point / (m z0); smooth under leg swing
+  kComVelocity,      // the CoM velocity itself; jumps when the 12.9 kg leg swings
+};
+inline const settings::Names<VelocitySource>& VelocitySourceNames() {
+  static const settings::Names<VelocitySource> names = {
+      {"angular_momentum", VelocitySource::kAngularMomentum},
+      {"com_velocity", VelocitySource::kComVelocity}};
+  return names;
+}
+
+struct PlaneAdaptation {
+  bool adapt = true;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    f.Flow();
+    f.Flag("adapt", &PlaneAdaptation::adapt, "the neural regulator corrects the footstep");
+  }
+};
+
+// The footstep law per plane, u = u* + K (x - x*) + phi, and the bounds on the step.
+struct FootstepSettings {
+  // Sagittal adaptation on: it removes the template's speed undershoot.
+  PlaneAdaptation sagittal;
+  PlaneAdaptation frontal;
+  VelocitySource velocity_source = VelocitySource::kAngularMomentum;
+  lip::StepGainKind sagittal_gain = lip::StepGainKind::kDeadbeat;
+  lip::StepGainKind frontal_gain = lip::StepGainKind::kDeadbeat;
+  double lqr_q_position = 1.0;   // 1/m^2
+  double lqr_q_velocity = 1.0;   // s^2/m^2
+  double lqr_r_placement = 1.0;  // 1/m^2
+  // (p, v) weights of the sagittal error the regulator descends: one correction per step cannot
+  // null both components, and (1.2, 1) left the least drift at a zero command.
+  std::array<double, 2> sagittal_error_weights{1.2, 1.0};
+  double max_step_length_m = 0.6;
+  double min_step_width_m = 0.08;  // the feet never cross
+  double max_step_width_m = 0.5;
+
+  lip::StepGainConfig Gain(lip::StepGainKind kind) const {
+    return lip::StepGainConfig{kind, lqr_q_position, lqr_q_velocity, lqr_r_placement};
+  }
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = FootstepSettings;
+    f.Section("sagittal", &S::sagittal, "neural regulator on the sagittal plane");
+    f.Section("frontal", &S::frontal, "neural regulator on the frontal plane");
+    f.Choice("velocity_source", &S::velocity_source, VelocitySourceNames(),
+             "LIP velocity estimate");
+    f.Choice("sagittal_gain", &S::sagittal_gain, lip::StepGainKindNames(), "footstep gain K");
+    f.Choice("frontal_gain", &S::frontal_gain, lip::StepGainKindNames(), "footstep gain K");
+    f.Number("lqr_q_position", &S::lqr_q_position, Closed(0.0, 1e6), "LQR weight, position");
+    f.Number("lqr_q_velocity", &S::lqr_q_velocity, Closed(0.0, 1e6), "LQR weight, velocity");
+    f.Number("lqr_r_placement", &S::lqr_r_placement, Closed(1e-6, 1e6),
+             "LQR weight, footstep correction");
+    f.Numbers("sagittal_error_weights", &S::sagittal_error_weights, Closed(0.0, 10.0),
+              "(position, velocity) weights of the error the sagittal regulator descends");
+    f.Number("max_step_length_m", &S::max_step_length_m, OpenClosed(0.0, 1.0),
+             "bound on |u_x|");
+    f.Number("min_step_width_m", &S::min_step_width_m, Closed(0.0, 0.3),
+             "the swing foot lands at least this far to its side");
+    f.Number("max_step_width_m", &S::max_step_width_m, Closed(0.1, 1.0), "bound on |u_y|");
+    f.Invariant("max_step_width_m",
+                [](const S& s) { return s.max_step_width_m > s.min_step_width_m; },
+                "must be larger than min_step_width_m");
+  }
+};
+
+// What the IK's joint velocity is integrated onto to get the next joint reference.
+enum class ReferenceIntegration {
+  kPreviousReference,  // q_d <- q_d + dt qdot_d, re-synchronized at stance switches
+  kMeasured,           // q_d = q + dt qdot_d (the paper's text)
+};
+inline const settings::Names<ReferenceIntegration>& ReferenceIntegrationNames() {
+  static const settings::Names<ReferenceIntegration> names = {
+      {"previous_reference", ReferenceIntegration::kPreviousReference},
+      {"measured", ReferenceIntegration::kMeasured}};
+  return names;
+}
+
+struct JointGains {
+  double kp_Nm_per_rad = 0.0;
+  double kd_Nms_per_rad = 0.0;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    f.Flow();
+    f.Number("kp", &JointGains::kp_Nm_per_rad, Closed(0.0, 5000.0), "Nm/rad");
+    f.Number("kd", &JointGains::kd_Nms_per_rad, Closed(0.0, 500.0), "Nm s/rad");
+  }
+};
+
+// Joint output: the reference q_d, PD with feed-forward, the limp stance ankle.
+struct PdSettings {
+  ReferenceIntegration reference_integration = ReferenceIntegration::kPreviousReference;
+  double max_reference_offset_rad = 0.5;  // clamp on |q_d - q|
+  JointGains hip_roll{500, 100};
+  JointGains hip_yaw{600, 30};  // holds the torso's yaw against the swing leg's reaction
+  JointGains hip_pitch{600, 100};
+  JointGains knee{600, 100};
+  JointGains ankle{200, 5};  // swing ankle; the stance ankle gets zero torque
+  JointGains arm{100, 10};
+  double stance_kd_ramp_s = 0.015;  // Kd right after touchdown would kick the new stance leg
+  // Swing leg feed-forward: the inverse-dynamics rows of the swing leg for the low-passed rate of
+  // change of the IK's qdot_d; without it the PD lags 4-5 cm at the foot.
+  bool swing_feedforward = true;
+  double feedforward_acceleration_filter_s = 0.01;
+  double feedforward_scale = 1.0;
+  double damping_mode_kd_Nms_per_rad = 20.0;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = PdSettings;
+    f.Choice("reference_integration", &S::reference_integration, ReferenceIntegrationNames(),
+             "q_d integrates from");
+    f.Number("max_reference_offset_rad", &S::max_reference_offset_rad, OpenClosed(0.0, 2.0),
+             "clamp on |q_d - q|");
+    f.Section("hip_roll", &S::hip_roll, "");
+    f.Section("hip_yaw", &S::hip_yaw, "");
+    f.Section("hip_pitch", &S::hip_pitch, "");
+    f.Section("knee", &S::knee, "");
+    f.Section("ankle", &S::ankle, "swing ankle; the stance ankle gets no torque");
+    f.Section("arm", &S::arm, "");
+    f.Number("stance_kd_ramp_s", &S::stance_kd_ramp_s, Closed(0.0, 0.1),
+             "new stance leg's Kd ramps from 0");
+    f.Flag("swing_feedforward", &S::swing_feedforward, "inverse-dynamics torque on the swing leg");
+    f.Number("feedforward_acceleration_filter_s", &S::feedforward_acceleration_filter_s,
+             Closed(0.0, 1.0), "low-pass time constant of the desired joint acceleration");
+    f.Number("feedforward_scale", &S::feedforward_scale, Closed(0.0, 2.0),
+             "factor on the feed-forward torque");
+    f.Number("damping_mode_kd_Nms_per_rad", &S::damping_mode_kd_Nms_per_rad,
+             Closed(0.0, 500.0), "joint damping after a fall or a fault");
+  }
+};
+
+// The regulator's footstep correction bound for walking: the sagittal mismatch to cancel is
+// 5-8 cm per step at 0.2-0.3 m/s.
+inline adaptation::RegulatorConfig WalkingRegulatorDefaults() {
+  adaptation::RegulatorConfig config;
+  config.phi_max_m = 0.10;
+  return config;
+}
+
+struct WalkingSettings {
+  // The one control period: the controller, the IK and the robot backend all read it.
+  double control_period_s = 0.001;
+  CommandEnvelope envelope;
+  GaitSettings gait;
+  FootstepSettings footstep;
+  adaptation::RegulatorConfig regulator = WalkingRegulatorDefaults();
+  ik::IkSettings ik;
+  PdSettings pd;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = WalkingSettings;
+    f.Number("control_period_s", &S::control_period_s, Closed(0.0005, 0.01),
+             "control tick: controller, IK and backend");
+    f.Section("envelope", &S::envelope, "command limits: clamped beyond, rate limited");
+    f.Section("gait", &S::gait, "step timing and geometry");
+    f.Section("footstep", &S::footstep, "footstep controller");
+    f.Section("regulator", &S::regulator, "neural regulator of the footstep");
+    f.Section("ik", &S::ik, "QP inverse kinematics: task weights and gains (1/s)");
+    f.Section("pd", &S::pd, "joint reference and PD: kp [0, 5000] Nm/rad, kd [0, 500] Nm s/rad");
+  }
+};
+
+}  // namespace lipwalk::control
