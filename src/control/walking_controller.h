@@ -14,35 +14,25 @@
 #include <array>
 #include <random>
 
-#include "adaptation/neural_regulator.h"
+#include "control/command_shaper.h"
+#include "control/footstep_planner.h"
+#include "control/gait_phase.h"
+#include "control/joint_output.h"
+#include "control/lip_state.h"
 #include "control/robot_io.h"
+#include "control/task_references.h"
 #include "control/walking_settings.h"
 #include "ik/qp_ik.h"
-#include "lip/footstep_controller.h"
-#include "lip/lip_model.h"
-#include "lip/step_gains.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
-#include "trajectory/swing_trajectory.h"
 
 namespace lipwalk::control {
-
-// Velocities in the heading frame H (x forward along the commanded heading, z up), yaw rate
-// about z.
-struct WalkCommand {
-  double vx_mps = 0.0;
-  double vy_mps = 0.0;
-  double yaw_rate_radps = 0.0;
-};
-
 
 // A measurement with a NaN or Inf anywhere is not used: the controller holds the last torques
 // for that tick and counts it. After this many invalid measurements in a row (10 ms at 1 kHz)
 // it goes to damping mode for good (a broken sensor, not a glitch); in damping mode a joint
 // whose measured rate is not finite gets zero torque.
 inline constexpr int kMaxConsecutiveInvalidMeasurements = 10;
-
-enum class GaitMode { kStanding, kStepping, kDamping };
 
 // What the controller knows and decided this tick, for logs and tests.
 struct ControllerTelemetry {
@@ -93,86 +83,58 @@ class WalkingController {
   const TorqueCommand& Step(const Measurement& measurement, const WalkCommand& command);
 
   // Fail safe: from now on only joint damping (no position control), for a fall or a fault.
-  void EnterDampingMode() { telemetry_.mode = GaitMode::kDamping; }
+  void EnterDampingMode();
   // A clean stop: the command ramps to zero (at the acceleration limit) and the robot steps in
   // place; stopped() once it has and three more steps have settled it.
-  void RequestStop() { stop_requested_ = true; }
-  bool stopped() const { return stopped_; }
+  void RequestStop() { gait_.RequestStop(); }
+  bool stopped() const { return gait_.stopped(); }
 
   const ControllerTelemetry& telemetry() const { return telemetry_; }
   const ik::IkResult& last_ik() const { return *last_ik_; }
   const robot::Kinematics& kinematics() const { return kinematics_; }
-  const JointVector& joint_reference_rad() const { return joint_reference_; }
+  const JointVector& joint_reference_rad() const { return output_.reference_rad(); }
   const WalkingSettings& settings() const { return settings_; }
 
  private:
-  struct PlaneRegulator {
-    adaptation::NeuralRegulator network;
-    adaptation::Hidden hidden_this_step;  // from the last Evaluate of the running step
-    adaptation::Hidden hidden_last_step;  // the one whose phi placed the foot last touchdown
-    bool has_last_step = false;
-  };
-
   bool LoadMeasurement(const Measurement& measurement);
-  void StartStepping();
-  void SwitchStance();
-  void UpdateCommand(const WalkCommand& command);
+  const TorqueCommand& HandleInvalidMeasurement(const Measurement& measurement);
+  void Start();
+  void StartSwing();
+  void EndStep();
   void PlanStep();
   void FillIkTargets(ik::IkTargets* targets);
-  void IntegrateReferences(const Eigen::VectorXd& qvel_desired, const JointVector& q);
-  void ComputeTorques(const Eigen::VectorXd& qvel_desired, const JointVector& q,
-                      const JointVector& qdot);
-  double Regulate(PlaneRegulator* regulator, bool enabled, const Eigen::Vector2d& x_pre,
-                  double mirror);
-  void Learn(PlaneRegulator* regulator, const Eigen::Vector2d& error, double mirror);
-  // The planned end of this step, from now (0 once it is due).
-  double TimeToTouchdown_s() const;
-  // The commanded heading `lookahead_s` from now, at the current yaw rate.
-  double HeadingAhead_rad(double lookahead_s) const;
-  Eigen::Vector2d LipVelocity() const;
-  const JointGains& GainsFor(int actuator) const;
-
   void ComputeFeedforward(const Eigen::VectorXd& qvel_desired);
+  void PublishTelemetry();
 
   const robot::RobotModel* model_;
   WalkingSettings settings_;
-  robot::RobotData dynamics_data_;  // the controller's own mjData for the inverse dynamics
+  robot::Kinematics kinematics_;
+  CommandShaper command_;
+  GaitPhase gait_;
+  LipStateEstimator lip_;
+  FootstepPlanner footsteps_;
+  TaskReferences references_;
+  ik::QpInverseKinematics ik_;
+  JointOutput output_;
+  const ik::IkResult* last_ik_ = nullptr;
+
+  // The controller's own mjData for the swing leg's inverse dynamics.
+  robot::RobotData dynamics_data_;
   Eigen::VectorXd qvel_desired_previous_;
   Eigen::VectorXd qacc_desired_;
   Eigen::VectorXd feedforward_;  // nv
   bool has_previous_qvel_desired_ = false;
-  lip::LipParams lip_params_;
-  lip::StepToStep step_map_;
-  Eigen::RowVector2d sagittal_K_;
-  Eigen::RowVector2d frontal_K_;
-  robot::Kinematics kinematics_;
-  ik::QpInverseKinematics ik_;
-  PlaneRegulator sagittal_regulator_;
-  PlaneRegulator frontal_regulator_;
-  const ik::IkResult* last_ik_ = nullptr;
 
   Eigen::VectorXd qpos_;
   Eigen::VectorXd qvel_;
   Eigen::VectorXd qpos_reference_;  // full-size configuration the IK integrates from
-  JointVector joint_reference_ = JointVector::Zero();
   JointVector measured_q_ = JointVector::Zero();
   JointVector measured_qdot_ = JointVector::Zero();
-  TorqueCommand torque_;
+  bool foot_contact_[2] = {true, true};
 
   bool started_ = false;
   double start_time_s_ = 0.0;
-  double time_s_ = 0.0;
   Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();
-  bool stop_requested_ = false;
-  bool stopped_ = false;
-  int steps_since_stop_ = 0;
-  double step_start_offset_s_ = 0.0;  // the first step starts half-way (see StartStepping)
-  double time_since_touchdown_s_ = 0.0;
-  bool swing_target_frozen_ = false;
-  lip::SagittalFootstepLaw sagittal_law_;
-  lip::FrontalFootstepLaw frontal_law_;
-  trajectory::SwingTrajectory swing_;
-  bool foot_contact_[2] = {true, true};
   ControllerTelemetry telemetry_;
 };
 

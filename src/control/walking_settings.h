@@ -53,7 +53,7 @@ struct GaitSettings {
     f.Number("swing_target_freeze_phase", &S::swing_target_freeze_phase, Closed(0.3, 1.0),
              "the landing point stops moving, x T");
     f.Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase,
-             Closed(0.3, 1.0), "swing foot's horizontal motion done at, x T");
+             Closed(0.5, 1.0), "swing foot's horizontal motion done at, x T");
     f.Number("stand_s", &S::stand_s, Closed(0.0, 10.0), "balance before stepping");
     f.Number("step_in_place_s", &S::step_in_place_s, Closed(0.0, 30.0),
              "stepping in place before the command");

@@ -1,0 +1,64 @@
+#pragma once
+// Stage 2 of the controller: the gait's clock. Standing for gait.stand_s, then stepping from the
+// middle of a left stance (the CoM between the feet is the P2 orbit's mid-step turning point);
+// the stance switches on the swing foot's contact after touchdown_min_phase x T, or without one
+// at late_touchdown_phase x T (counted). A requested stop ends after three more steps at a zero
+// applied command. Damping is the fail-safe and is never left.
+
+#include "control/walking_settings.h"
+#include "robot/robot_model.h"
+
+namespace lipwalk::control {
+
+enum class GaitMode { kStanding, kStepping, kDamping };
+
+class GaitPhase {
+ public:
+  GaitPhase(const GaitSettings& gait, double control_period_s)
+      : gait_(gait), period_s_(control_period_s) {}
+
+  // Standing -> stepping once gait.stand_s has passed since the start; true on that tick.
+  bool MaybeStartStepping(double time_since_start_s);
+  // While stepping: one tick of the step clock; true when the step ends on this tick.
+  bool AdvanceStep(bool swing_foot_contact);
+  // The swing foot becomes the stance foot and the step clock restarts.
+  void SwitchStance();
+  void EnterDamping() { mode_ = GaitMode::kDamping; }
+
+  void RequestStop() { stop_requested_ = true; }
+  bool stop_requested() const { return stop_requested_; }
+  // After a stop request: stopped once three steps have passed at a zero applied velocity.
+  void UpdateStopped(double applied_vx_mps, double applied_vy_mps);
+  bool stopped() const { return stopped_; }
+
+  GaitMode mode() const { return mode_; }
+  bool stepping() const { return mode_ == GaitMode::kStepping; }
+  robot::Side stance() const { return stance_; }
+  robot::Side swing() const { return robot::Other(stance_); }
+  double time_in_step_s() const { return time_in_step_s_; }
+  double phase() const { return time_in_step_s_ / gait_.step_time_s; }
+  // Time into this swing, and its planned length (the first swing starts half-way).
+  double swing_time_s() const { return time_in_step_s_ - step_start_offset_s_; }
+  double swing_duration_s() const { return gait_.step_time_s - step_start_offset_s_; }
+  double time_since_touchdown_s() const { return time_since_touchdown_s_; }
+  // The planned end of this step, from now (0 once it is due).
+  double TimeToTouchdown_s() const;
+  int steps() const { return steps_; }
+  int late_touchdowns() const { return late_touchdowns_; }
+
+ private:
+  GaitSettings gait_;
+  double period_s_;
+  GaitMode mode_ = GaitMode::kStanding;
+  robot::Side stance_ = robot::Side::kLeft;
+  double time_in_step_s_ = 0.0;
+  double step_start_offset_s_ = 0.0;
+  double time_since_touchdown_s_ = 0.0;
+  int steps_ = 0;
+  int late_touchdowns_ = 0;
+  bool stop_requested_ = false;
+  int steps_since_stop_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace lipwalk::control

@@ -1,0 +1,104 @@
+#include "control/joint_output.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lipwalk::control {
+namespace {
+
+const JointGains& LegGains(const PdSettings& pd, int leg_joint) {
+  switch (leg_joint) {
+    case robot::kHipRoll: return pd.hip_roll;
+    case robot::kHipYaw: return pd.hip_yaw;
+    case robot::kHipPitch: return pd.hip_pitch;
+    case robot::kKnee: return pd.knee;
+    default: return pd.ankle;
+  }
+}
+
+}  // namespace
+
+JointOutput::JointOutput(const robot::RobotModel& model, const PdSettings& pd,
+                         double control_period_s)
+    : pd_(pd), period_s_(control_period_s) {
+  for (int a = 0; a < kActuatorCount; ++a) {
+    actuators_[a].joint = model.actuated(a);
+    actuators_[a].gains = pd.arm;
+  }
+  for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
+    const int s = static_cast<int>(side);
+    for (int j = 0; j < robot::kLegJointCount; ++j) {
+      const int a = model.leg(side, static_cast<robot::LegJoint>(j)).actuator_id;
+      actuators_[a].gains = LegGains(pd, j);
+      actuators_[a].leg = s;
+      actuators_[a].ankle = j == robot::kAnklePitch || j == robot::kAnkleRoll;
+    }
+    ankles_[s] = {model.leg(side, robot::kAnklePitch).actuator_id,
+                  model.leg(side, robot::kAnkleRoll).actuator_id};
+  }
+}
+
+void JointOutput::ResyncAnkle(robot::Side side, const JointVector& q_rad) {
+  for (int a : ankles_[static_cast<int>(side)]) reference_rad_(a) = q_rad(a);
+}
+
+void JointOutput::IntegrateReference(const Eigen::VectorXd& qvel_desired,
+                                     const JointVector& q_rad, bool stepping,
+                                     robot::Side stance) {
+  const double dt = period_s_;
+  const double max_offset = pd_.max_reference_offset_rad;
+  const bool from_measured = pd_.reference_integration == ReferenceIntegration::kMeasured;
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const robot::JointIndex& joint = actuators_[a].joint;
+    const double base = from_measured ? q_rad(a) : reference_rad_(a);
+    double reference = base + dt * qvel_desired(joint.dof_address);
+    reference = std::clamp(reference, joint.position_min_rad, joint.position_max_rad);
+    const double clamped = std::clamp(reference, q_rad(a) - max_offset, q_rad(a) + max_offset);
+    if (clamped != reference) ++reference_clamps_;
+    reference_rad_(a) = clamped;
+  }
+  // The stance ankle is limp; its reference stays on the measurement, in sync for the next swing.
+  if (stepping) ResyncAnkle(stance, q_rad);
+}
+
+const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
+                                          const JointVector& q_rad, const JointVector& qdot_radps,
+                                          const Eigen::VectorXd& feedforward_Nm, bool stepping,
+                                          robot::Side stance, double time_since_touchdown_s) {
+  const int stance_leg = stepping ? static_cast<int>(stance) : -2;
+  const int swing_leg = stepping ? static_cast<int>(robot::Other(stance)) : -2;
+  // Right after touchdown the Kd term reacts to the impact and kicks the new stance leg into its
+  // torque limits; ramping Kd in over a few milliseconds removes the bounce.
+  const double kd_ramp = pd_.stance_kd_ramp_s > 0.0
+                             ? std::min(1.0, time_since_touchdown_s / pd_.stance_kd_ramp_s)
+                             : 1.0;
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const Actuator& actuator = actuators_[a];
+    const bool on_stance_leg = actuator.leg == stance_leg;
+    if (on_stance_leg && actuator.ankle) {
+      torque_.torque_Nm(a) = 0.0;
+      continue;
+    }
+    double kd = actuator.gains.kd_Nms_per_rad;
+    if (on_stance_leg) kd *= kd_ramp;
+    const int dof = actuator.joint.dof_address;
+    const double feedforward = actuator.leg == swing_leg ? feedforward_Nm(dof) : 0.0;
+    const double tau = actuator.gains.kp_Nm_per_rad * (reference_rad_(a) - q_rad(a)) +
+                       kd * (qvel_desired(dof) - qdot_radps(a)) + feedforward;
+    const double limit = actuator.joint.torque_limit_Nm;
+    const double limited = std::clamp(tau, -limit, limit);
+    if (limited != tau) ++torque_saturations_;
+    torque_.torque_Nm(a) = limited;
+  }
+  return torque_;
+}
+
+const TorqueCommand& JointOutput::DampingTorques(const JointVector& qdot_radps) {
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const double rate = qdot_radps(a);
+    torque_.torque_Nm(a) = std::isfinite(rate) ? -pd_.damping_mode_kd_Nms_per_rad * rate : 0.0;
+  }
+  return torque_;
+}
+
+}  // namespace lipwalk::control

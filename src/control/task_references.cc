@@ -1,0 +1,72 @@
+#include "control/task_references.h"
+
+#include <Eigen/Geometry>
+
+namespace lipwalk::control {
+namespace {
+
+// Level, x axis along the heading.
+Eigen::Quaterniond HeadingOrientation(double heading_rad) {
+  return Eigen::Quaterniond(Eigen::AngleAxisd(heading_rad, Eigen::Vector3d::UnitZ()));
+}
+
+}  // namespace
+
+TaskReferences::TaskReferences(const GaitSettings& gait) : gait_(gait) {
+  swing_.clearance_m = gait.swing_clearance_m;
+  swing_.landing_z_m = -gait.landing_depth_m;
+  swing_.duration_s = gait.step_time_s;
+}
+
+void TaskReferences::StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s) {
+  swing_.liftoff_W = liftoff_W;
+  swing_.duration_s = duration_s;
+}
+
+void TaskReferences::SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,
+                                const Eigen::Vector2d& u_H) {
+  swing_.target_xy_W = stance_foot_W.head<2>() + R_WH * u_H;
+  swing_.landing_z_m = stance_foot_W.z() - gait_.landing_depth_m;
+  swing_target_W_ = Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(),
+                                    swing_.landing_z_m);
+}
+
+void TaskReferences::FillStanding(const Standing& state, double heading_rad,
+                                  double yaw_rate_radps, ik::IkTargets* targets) const {
+  targets->torso_orientation_W = HeadingOrientation(heading_rad);
+  targets->torso_angular_velocity_W = Eigen::Vector3d(0.0, 0.0, yaw_rate_radps);
+  targets->double_support = true;
+  targets->stance = robot::Side::kLeft;
+  targets->com_position_W = state.com_W;
+  targets->com_velocity_W.setZero();
+}
+
+void TaskReferences::FillStepping(const Stepping& state, double heading_rad,
+                                  double yaw_rate_radps, ik::IkTargets* targets) {
+  targets->torso_orientation_W = HeadingOrientation(heading_rad);
+  targets->torso_angular_velocity_W = Eigen::Vector3d(0.0, 0.0, yaw_rate_radps);
+  targets->double_support = false;
+  targets->stance = state.stance;
+  targets->com_position_W = state.com_W;
+  targets->com_position_W.z() = state.stance_foot_W.z() + gait_.com_height_m;
+  // The LIP velocities are those of the heading frame; with the weak horizontal CoM task this
+  // only asks the body to keep moving as the pendulum does.
+  targets->com_velocity_W =
+      Eigen::Vector3d(state.com_velocity_H.x(), state.com_velocity_H.y(), 0.0);
+  trajectory::SwingSample sample = swing_.Evaluate(state.swing_time_s);
+  const double finish = gait_.swing_horizontal_finish_phase;
+  if (finish < 1.0) {
+    trajectory::SwingTrajectory horizontal = swing_;
+    horizontal.duration_s = finish * swing_.duration_s;
+    const trajectory::SwingSample fast = horizontal.Evaluate(state.swing_time_s);
+    sample.position_W.head<2>() = fast.position_W.head<2>();
+    sample.velocity_W.head<2>() = fast.velocity_W.head<2>();
+    sample.acceleration_W.head<2>() = fast.acceleration_W.head<2>();
+  }
+  targets->swing_position_W = sample.position_W;
+  swing_reference_W_ = sample.position_W;
+  targets->swing_velocity_W = sample.velocity_W;
+  targets->swing_orientation_W = HeadingOrientation(state.touchdown_heading_rad);
+}
+
+}  // namespace lipwalk::control

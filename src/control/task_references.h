@@ -1,0 +1,53 @@
+#pragma once
+// Stage 5 of the controller: the task-space references the IK tracks. Standing: both feet fixed,
+// the CoM held where it started. Stepping: the CoM keeps its LIP motion horizontally (footstep
+// placement, not the IK, steers it) at height z0 over the stance foot; the torso is upright along
+// the commanded heading; the swing foot follows a Bezier curve from lift-off to the landing point,
+// its horizontal motion done early (gait.swing_horizontal_finish_phase) so that it arrives over
+// the target before it can touch, landing along the heading it will have at touchdown.
+
+#include <Eigen/Core>
+
+#include "control/walking_settings.h"
+#include "ik/qp_ik.h"
+#include "trajectory/swing_trajectory.h"
+
+namespace lipwalk::control {
+
+class TaskReferences {
+ public:
+  explicit TaskReferences(const GaitSettings& gait);
+
+  // A new swing starts at `liftoff_W` and lasts `duration_s`.
+  void StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s);
+  // The landing point: `u_H` from the stance foot in the planning heading frame R_WH.
+  void SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,
+                  const Eigen::Vector2d& u_H);
+
+  struct Standing {
+    Eigen::Vector3d com_W;  // held where it was at the start
+  };
+  struct Stepping {
+    robot::Side stance;
+    Eigen::Vector3d com_W;            // measured
+    Eigen::Vector3d stance_foot_W;
+    Eigen::Vector2d com_velocity_H;   // LIP velocities (sagittal, frontal)
+    double swing_time_s;
+    double touchdown_heading_rad;
+  };
+  void FillStanding(const Standing& state, double heading_rad, double yaw_rate_radps,
+                    ik::IkTargets* targets) const;
+  void FillStepping(const Stepping& state, double heading_rad, double yaw_rate_radps,
+                    ik::IkTargets* targets);
+
+  const Eigen::Vector3d& swing_target_W() const { return swing_target_W_; }
+  const Eigen::Vector3d& swing_reference_W() const { return swing_reference_W_; }
+
+ private:
+  GaitSettings gait_;
+  trajectory::SwingTrajectory swing_;
+  Eigen::Vector3d swing_target_W_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d swing_reference_W_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace lipwalk::control
