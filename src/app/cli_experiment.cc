@@ -188,11 +188,8 @@ fs::path PrepareExperimentDir(const Experiment& experiment, const ExperimentOpti
   const fs::path out_dir = options.out_dir.empty()
                                ? fs::path("out") / "experiments" / experiment.name
                                : fs::path(options.out_dir);
+  PrepareOutputFolder(out_dir, "--out");
   std::error_code error;
-  fs::create_directories(out_dir, error);
-  if (error) {
-    throw InputError("--out: cannot create '" + out_dir.string() + "': " + error.message());
-  }
   for (const char* name : {"experiment.json", "results.json", "report.md"}) {
     fs::remove(out_dir / name, error);  // no old result beside a new run
   }
@@ -204,7 +201,7 @@ fs::path PrepareExperimentDir(const Experiment& experiment, const ExperimentOpti
 int WriteManifestAndResults(const nlohmann::json& manifest, const fs::path& out_dir, bool quiet) {
   {
     std::ofstream file(out_dir / "experiment.json.partial");
-    if (!file) throw RunError("cannot write " + (out_dir / "experiment.json").string());
+    if (!file) throw InputError("--out: cannot write " + (out_dir / "experiment.json").string());
     file << manifest.dump(2) << "\n";
   }
   fs::rename(out_dir / "experiment.json.partial", out_dir / "experiment.json");
@@ -457,11 +454,7 @@ sim::WalkSummary RunOne(const fs::path& config_path, const RunSpec& run,
   for (const std::string& assignment : user_overrides) {
     config::ApplyOverride(walk_config, assignment, "--set " + assignment);
   }
-  std::error_code error;
-  fs::create_directories(run_dir, error);
-  if (error) {
-    throw InputError("--out: cannot create '" + run_dir.string() + "': " + error.message());
-  }
+  PrepareOutputFolder(run_dir, "--out");
   {
     std::ofstream effective(run_dir / "config.yaml");
     if (!effective) throw InputError("--out: '" + run_dir.string() + "' is not writable");
@@ -489,6 +482,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   const fs::path out_dir =
       options.out_dir.empty() ? fs::path("out") / "experiments" / experiment.name
                               : fs::path(options.out_dir);
+  PrepareOutputFolder(out_dir, "--out");  // before the first walk, not after it
 
   nlohmann::json manifest;
   manifest["experiment"] = experiment.name;
@@ -522,7 +516,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   }
   {
     std::ofstream file(out_dir / "experiment.json");
-    if (!file) throw RunError("cannot write " + (out_dir / "experiment.json").string());
+    if (!file) throw InputError("--out: cannot write " + (out_dir / "experiment.json").string());
     file << manifest.dump(2) << "\n";
   }
 

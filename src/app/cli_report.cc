@@ -84,7 +84,7 @@ void RegisterReportCommand(CLI::App& app) {
   report->add_option("DIR", *run_dir, "the --out folder of a walk (holds log.csv)")->required();
   report->add_option("--portrait-last", *portrait_last_s,
                      "phase portraits over the last S simulated seconds only (0: whole run)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(NonNegativeNumber());
   report->callback([run_dir, portrait_last_s]() {
     if (!std::filesystem::is_directory(*run_dir)) {
       throw InputError("report: '" + *run_dir +
@@ -94,6 +94,7 @@ void RegisterReportCommand(CLI::App& app) {
       throw InputError("report: '" + *run_dir + "' has no log.csv (run `lipwalk walk --out " +
                        *run_dir + "` first)");
     }
+    CheckWritableFolder(*run_dir, "report: DIR");  // the plots and report.md go there
     std::vector<std::string> args{*run_dir};
     if (*portrait_last_s > 0.0) {
       args.push_back("--portrait-last");

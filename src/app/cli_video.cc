@@ -49,12 +49,7 @@ int RunVideoCommand(const VideoOptions& options) {
   video_settings.duration_s = scenario.duration_s;
   render::ValidateVideoSettings(model.mj(), video_settings);
 
-  std::error_code error;
-  std::filesystem::create_directories(options.out_dir, error);
-  if (error) {
-    throw InputError("--out '" + options.out_dir + "': cannot create the folder: " +
-                     error.message());
-  }
+  PrepareOutputFolder(options.out_dir, "--out");
   render::WalkVideo video(model, video_settings, scenario.command);
   {
     std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
@@ -101,7 +96,7 @@ void RegisterVideoCommand(CLI::App& app) {
                     "override one key, e.g. --set gait.step_time_s=0.32 (repeatable)");
   video->add_option("--duration", options->duration_s,
                     "simulated seconds (overrides sim.duration_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   video->add_option("--fps", options->fps, "frames per second of the video")
       ->check(CLI::Range(1, 240))
       ->capture_default_str();

@@ -5,6 +5,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -31,6 +32,11 @@ struct ViewOptions {
 int RunViewCommand(const ViewOptions& options) {
   const config::WalkConfig walk_config =
       ResolveWalkConfig(options.config_path, options.overrides, 0.0);
+  if (!options.screenshot_path.empty()) {  // before the window opens, not after the run
+    const std::filesystem::path folder =
+        std::filesystem::path(options.screenshot_path).parent_path();
+    CheckWritableFolder(folder.empty() ? std::filesystem::path(".") : folder, "--screenshot");
+  }
   render::ViewerOptions viewer;
   viewer.scenario = ToScenario(walk_config);
   viewer.settings = ToWalkingSettings(walk_config);
@@ -63,7 +69,7 @@ void RegisterViewCommand(CLI::App& app) {
   CLI::Option* exit_after =
       view->add_option("--exit-after", options->exit_after_s,
                        "quit after this many simulated seconds (for tests and scripts)")
-          ->check(CLI::PositiveNumber);
+          ->check(PositiveNumber());
   view->add_option("--screenshot", options->screenshot_path,
                    "with --exit-after: save the window as this PNG file at the end")
       ->needs(exit_after);

@@ -29,12 +29,7 @@ struct WalkOptions {
 int RunWalkCommand(const WalkOptions& options) {
   const config::WalkConfig walk_config =
       ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
-  std::error_code error;
-  std::filesystem::create_directories(options.out_dir, error);
-  if (error) {
-    throw InputError("--out '" + options.out_dir + "': cannot create the folder: " +
-                     error.message());
-  }
+  PrepareOutputFolder(options.out_dir, "--out");
   sim::RunOptions run_options;
   run_options.out_dir = options.out_dir;
   run_options.progress = !options.quiet;
@@ -43,7 +38,7 @@ int RunWalkCommand(const WalkOptions& options) {
   // Written after the run, beside the summary: a run that failed leaves no outputs behind.
   {
     std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
-    if (!effective) throw RunError("--out '" + options.out_dir + "': folder is not writable");
+    if (!effective) throw InputError("--out '" + options.out_dir + "': folder is not writable");
     effective << "# The effective configuration of this run (defaults filled in).\n"
               << config::ToYaml(walk_config);
   }
@@ -68,7 +63,7 @@ void RegisterWalkCommand(CLI::App& app) {
   walk->add_option("--set", options->overrides,
                    "override one key, e.g. --set gait.step_time_s=0.32 (repeatable)");
   walk->add_option("--duration", options->duration_s, "simulated seconds (overrides sim.duration_s)")
-      ->check(CLI::PositiveNumber);
+      ->check(PositiveNumber());
   walk->add_flag("--quiet", options->quiet, "no progress lines");
   walk->callback([options]() {
     const int code = RunWalkCommand(*options);

@@ -3,6 +3,7 @@
 // callback throws lipwalk::InputError for bad input; main() turns it into a message and exit 2.
 
 #include <CLI/CLI.hpp>
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -20,5 +21,16 @@ void RegisterExperimentCommand(CLI::App& app);  // `experiment`        (cli_expe
 // /usr/bin/python3) and returns its exit code. Throws RunError if the script or the interpreter
 // is missing. Shared by `report` and `experiment` (defined in cli_report.cc).
 int RunDataScript(const std::string& script, const std::vector<std::string>& args);
+
+// Output folders (cli_checks.cc), checked before any work so that an output that cannot be
+// written is bad input (exit 2) named by its flag, not a failure at the end of a long run.
+// CheckWritableFolder: `dir` is an existing folder a file can be created in; else InputError
+// "<flag> '<dir>': ...". PrepareOutputFolder: creates `dir` (and its parents) first.
+void CheckWritableFolder(const std::filesystem::path& dir, const std::string& flag);
+void PrepareOutputFolder(const std::filesystem::path& dir, const std::string& flag);
+
+// Number flags that must be > 0 / >= 0, rejected with the bound in the message (cli_checks.cc).
+CLI::Validator PositiveNumber();
+CLI::Validator NonNegativeNumber();
 
 }  // namespace lipwalk::app
