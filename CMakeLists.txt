@@ -70,6 +70,13 @@ add_executable(lipwalk src/app/main.cc)
 target_link_libraries(lipwalk PRIVATE lipwalk_core)
 target_compile_options(lipwalk PRIVATE -Wall -Wextra -Wpedantic)
 
+# `cmake --install build --prefix P`: the binary in P/bin, its data in P/share/lipwalk. Fixed
+# relative paths, not GNUInstallDirs: src/common/data_dir.cc finds the data at
+# <exe dir>/../share/lipwalk. Only the binary and the data; the static libraries are internal.
+install(TARGETS lipwalk RUNTIME DESTINATION bin)
+install(DIRECTORY models configs scripts DESTINATION share/lipwalk
+  USE_SOURCE_PERMISSIONS PATTERN "__pycache__" EXCLUDE)
+
 if(LIPWALK_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -26,6 +26,11 @@ foreach(stage ${test_stages})
         add_dependencies(${target} lipwalk)
         target_compile_definitions(${target} PRIVATE LIPWALK_BINARY="$<TARGET_FILE:lipwalk>")
       endif()
+      if(stage STREQUAL "app")
+        # tests/app/install_test.cc runs `cmake --install` of this build into a temporary prefix.
+        target_compile_definitions(${target} PRIVATE LIPWALK_BUILD_DIR="${CMAKE_BINARY_DIR}"
+          LIPWALK_CMAKE_COMMAND="${CMAKE_COMMAND}")
+      endif()
       gtest_discover_tests(${target} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 900)
     endif()
   endif()

@@ -128,7 +128,7 @@ class BadFlagsTest : public ::testing::TestWithParam<BadFlags> {};
 
 TEST_P(BadFlagsTest, FailWithAClearMessage) {
   const Outcome run = RunLipwalk(GetParam().args);
-  EXPECT_NE(run.exit_code, 0) << GetParam().args;
+  EXPECT_EQ(run.exit_code, 2) << GetParam().args << " stderr: " << run.err;
   EXPECT_NE(run.err.find(GetParam().must_mention), std::string::npos)
       << GetParam().args << " stderr: " << run.err;
   EXPECT_TRUE(run.out.empty()) << run.out;

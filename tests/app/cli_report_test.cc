@@ -36,7 +36,7 @@ bool PlottingAvailable() {
 
 TEST(ReportCommand, MissingFolderFailsWithAClearMessage) {
   const Outcome run = RunLipwalk("report /nonexistent/lipwalk_run");
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("/nonexistent/lipwalk_run"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("not a folder"), std::string::npos) << run.err;
 }

@@ -1,5 +1,5 @@
 // `lipwalk walk` as the real binary: bad input of every kind gets one clear message naming the
-// problem and a non-zero exit, and leaves no output that looks complete.
+// problem and exit code 2, and leaves no output that looks complete.
 
 #include <gtest/gtest.h>
 
@@ -69,13 +69,13 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BrokenModel", "", "--set sim.model=/etc/hostname --duration 1",
                  "could not be loaded", 2},
         BadInput{"UnknownOverride", "", "--set gait.nope=1", "gait.nope", 2},
-        BadInput{"NegativeDuration", "", "--duration -3", "--duration", 105},
-        BadInput{"UnknownFlag", "", "--bogus", "--bogus", 109}),
+        BadInput{"NegativeDuration", "", "--duration -3", "--duration: -3 is out of range: must be > 0", 2},
+        BadInput{"UnknownFlag", "", "--bogus", "--bogus", 2}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
 TEST(WalkCommandTest, MissingConfigFileIsNamed) {
   const auto run = RunLipwalk("walk --quiet --config /nonexistent/walk.yaml");
-  EXPECT_NE(run.exit_code, 0);
+  EXPECT_EQ(run.exit_code, 2);
   EXPECT_NE(run.err.find("/nonexistent/walk.yaml"), std::string::npos) << run.err;
 }
 
