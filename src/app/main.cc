@@ -19,7 +19,7 @@ constexpr const char* kExitCodesFooter =
     "     data file)\n"
     "  2  bad input: a flag or its value, an unknown or missing subcommand, an input file that is\n"
     "     missing, unreadable or malformed, an output folder that cannot be created or written\n"
-    "  3  the robot fell (walk, video, experiment; the outputs are still written)";
+    "  3  the robot fell (walk, video, experiment paper-*; the outputs are still written)";
 
 // The subcommands of `command` a user can type (CLI11's option groups are nameless subcommands).
 std::vector<CLI::App*> NamedSubcommands(CLI::App* command) {

@@ -14,7 +14,7 @@ enum ExitCode : int {
   kExitInternal = 1,    // an internal error, or the environment lacks something (display, ffmpeg,
                         // Python, a shipped data file)
   kExitBadInput = 2,    // InputError, and every command-line parse error
-  kExitRobotFell = 3,   // walk, video, experiment: a run fell (its outputs are still written)
+  kExitRobotFell = 3,   // walk, video, experiment paper-*: a run fell (outputs still written)
 };
 
 // Bad input from the user: a flag, a configuration key, an input file that is missing or
