@@ -1,0 +1,114 @@
+// The footstep stage on the LIP step-to-step plant (exact model, seeded regulators): deadbeat
+// placement reaches the P2 orbit, and with a width mismatch the frontal regulator learns with
+// the right sign (it was wrong once: phi ran to its bound) and cuts the persistent error.
+
+#include "control/footstep_planner.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <random>
+
+#include "lip/footstep_controller.h"
+
+namespace lipwalk::control {
+namespace {
+
+using robot::Side;
+
+struct ClosedLoopResult {
+  double mean_error_y = 0.0;  // mean ||e_y|| over the last steps
+  double max_abs_phi_y_m = 0.0;
+  int clamps = 0;
+};
+
+// Each step: plan from the predicted pre-impact state, land the foot `narrower_m` closer to the
+// stance foot than planned (a symmetric mismatch, like a leg that under-reaches sideways), learn
+// at touchdown. The plant is the LIP itself, so without mismatch the error vanishes.
+ClosedLoopResult RunFrontal(bool adapt, double narrower_m, int steps) {
+  WalkingSettings settings;
+  settings.footstep.frontal.adapt = adapt;
+  settings.footstep.sagittal.adapt = false;
+  std::mt19937_64 rng(7);
+  FootstepPlanner planner(settings, rng);
+  const lip::LipParams params{settings.gait.com_height_m, settings.gait.step_time_s};
+  LipPlaneStates lip;
+  lip.y = Eigen::Vector2d(-0.11, 0.0);  // left stance, the CoM half a width to its right
+  Side stance = Side::kLeft;
+  ClosedLoopResult result;
+  int counted = 0;
+  for (int step = 0; step < steps; ++step) {
+    lip.y_pre = lip::PredictPreImpact(params, lip.y, 0.0);
+    lip.x_pre = lip::PredictPreImpact(params, lip.x, 0.0);
+    planner.Plan(lip, stance, WalkCommand{}, 0.0);
+    const double lateral_sign = stance == Side::kRight ? 1.0 : -1.0;  // where the swing foot lands
+    const double landed_y_m = planner.plan().u_y_m - lateral_sign * narrower_m;
+    // The step ends at the predicted state (exact model); learn, then switch.
+    lip.y = lip.y_pre;
+    lip.x = lip.x_pre;
+    planner.OnTouchdown(lip, stance);
+    if (step >= steps - 20) {
+      result.mean_error_y += planner.last_error_y().norm();
+      ++counted;
+    }
+    result.max_abs_phi_y_m = std::max(result.max_abs_phi_y_m, std::abs(planner.plan().phi_y_m));
+    lip.y = Eigen::Vector2d(lip.y.x() - landed_y_m, lip.y.y());
+    lip.x = Eigen::Vector2d(lip.x.x() - planner.plan().u_x_m, lip.x.y());
+    stance = robot::Other(stance);
+  }
+  result.mean_error_y /= counted;
+  result.clamps = planner.clamps();
+  return result;
+}
+
+TEST(FootstepPlannerTest, DeadbeatReachesTheOrbitWithoutMismatch) {
+  const ClosedLoopResult result = RunFrontal(false, 0.0, 40);
+  EXPECT_LT(result.mean_error_y, 1e-9);
+  EXPECT_EQ(result.clamps, 0);
+}
+
+TEST(FootstepPlannerTest, FrontalRegulatorLearnsWithTheRightSign) {
+  const ClosedLoopResult off = RunFrontal(false, 0.03, 200);
+  const ClosedLoopResult on = RunFrontal(true, 0.03, 200);
+  ASSERT_GT(off.mean_error_y, 0.01);  // the mismatch leaves a persistent error
+  EXPECT_LT(on.mean_error_y, 0.5 * off.mean_error_y);
+  // The correction stays well inside its bound (a wrong sign drives it to the bound).
+  WalkingSettings settings;
+  EXPECT_LT(on.max_abs_phi_y_m, 0.9 * settings.regulator.phi_max_m);
+  EXPECT_EQ(on.clamps, 0);
+}
+
+TEST(FootstepPlannerTest, TheLandingPointHoldsAfterTheFreezePhase) {
+  WalkingSettings settings;
+  std::mt19937_64 rng(7);
+  FootstepPlanner planner(settings, rng);
+  LipPlaneStates lip;
+  lip.x_pre = Eigen::Vector2d(0.05, 0.2);
+  lip.y_pre = Eigen::Vector2d(-0.1, 0.1);
+  planner.Plan(lip, Side::kLeft, WalkCommand{0.2, 0.0, 0.0}, 0.5);
+  const FootstepPlan before = planner.plan();
+  lip.x_pre.x() += 0.05;  // the prediction moves after the freeze: the landing point does not
+  planner.Plan(lip, Side::kLeft, WalkCommand{0.2, 0.0, 0.0},
+               settings.gait.swing_target_freeze_phase);
+  EXPECT_EQ(planner.plan().u_x_m, before.u_x_m);
+  EXPECT_EQ(planner.plan().u_y_m, before.u_y_m);
+  // The next step's landing point follows its prediction again.
+  planner.OnTouchdown(lip, Side::kLeft);
+  planner.Plan(lip, Side::kRight, WalkCommand{0.2, 0.0, 0.0}, 0.1);
+  EXPECT_NE(planner.plan().u_x_m, before.u_x_m);
+}
+
+TEST(FootstepPlannerTest, StepsNeverCrossAndClampsAreCounted) {
+  WalkingSettings settings;
+  std::mt19937_64 rng(7);
+  FootstepPlanner planner(settings, rng);
+  LipPlaneStates lip;
+  lip.y_pre = Eigen::Vector2d(0.3, 2.0);  // falling far to the left on a left stance
+  planner.Plan(lip, Side::kLeft, WalkCommand{}, 0.1);
+  // The right foot lands to the right of the left one, at least the minimum width.
+  EXPECT_LE(planner.plan().u_y_m, -settings.footstep.min_step_width_m);
+  EXPECT_EQ(planner.clamps(), 1);
+}
+
+}  // namespace
+}  // namespace lipwalk::control

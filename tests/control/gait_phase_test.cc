@@ -1,0 +1,90 @@
+// The gait's clock: the start-up, the contact-triggered stance switch window, the late switch,
+// and the clean stop.
+
+#include "control/gait_phase.h"
+
+#include <gtest/gtest.h>
+
+namespace lipwalk::control {
+namespace {
+
+constexpr double kPeriod_s = 0.001;
+using robot::Side;
+
+GaitPhase SteppingGait(const GaitSettings& gait) {
+  GaitPhase phase(gait, kPeriod_s);
+  EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s - kPeriod_s));
+  EXPECT_EQ(phase.mode(), GaitMode::kStanding);
+  EXPECT_TRUE(phase.MaybeStartStepping(gait.stand_s));
+  EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s + 1.0));  // once
+  return phase;
+}
+
+TEST(GaitPhaseTest, SteppingStartsHalfWayThroughALeftStance) {
+  const GaitSettings gait;
+  const GaitPhase phase = SteppingGait(gait);
+  EXPECT_TRUE(phase.stepping());
+  EXPECT_EQ(phase.stance(), Side::kLeft);
+  EXPECT_EQ(phase.swing(), Side::kRight);
+  EXPECT_DOUBLE_EQ(phase.phase(), 0.5);
+  EXPECT_DOUBLE_EQ(phase.swing_time_s(), 0.0);
+  EXPECT_DOUBLE_EQ(phase.swing_duration_s(), 0.5 * gait.step_time_s);
+  EXPECT_DOUBLE_EQ(phase.TimeToTouchdown_s(), 0.5 * gait.step_time_s);
+}
+
+TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
+  const GaitSettings gait;
+  GaitPhase phase = SteppingGait(gait);
+  // A contact before touchdown_min_phase does not end the step.
+  int ticks = 0;
+  while (phase.phase() + kPeriod_s / gait.step_time_s < gait.touchdown_min_phase - 1e-9) {
+    ASSERT_FALSE(phase.AdvanceStep(true)) << phase.phase();
+    ++ticks;
+  }
+  bool ended = false;
+  for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true);
+  EXPECT_TRUE(ended);
+  EXPECT_GE(phase.phase(), gait.touchdown_min_phase);
+  EXPECT_EQ(phase.late_touchdowns(), 0);
+  phase.SwitchStance();
+  EXPECT_EQ(phase.stance(), Side::kRight);
+  EXPECT_EQ(phase.steps(), 1);
+  EXPECT_EQ(phase.time_in_step_s(), 0.0);
+  EXPECT_EQ(phase.time_since_touchdown_s(), 0.0);
+  EXPECT_DOUBLE_EQ(phase.swing_duration_s(), gait.step_time_s);
+}
+
+TEST(GaitPhaseTest, WithoutContactTheStepEndsLateAndIsCounted) {
+  const GaitSettings gait;
+  GaitPhase phase = SteppingGait(gait);
+  phase.SwitchStance();
+  int ticks = 0;
+  while (!phase.AdvanceStep(false)) ++ticks;
+  EXPECT_NEAR(phase.phase(), gait.late_touchdown_phase, kPeriod_s / gait.step_time_s + 1e-9);
+  EXPECT_EQ(phase.late_touchdowns(), 1);
+}
+
+TEST(GaitPhaseTest, AStopEndsThreeStepsAfterTheCommandIsZero) {
+  const GaitSettings gait;
+  GaitPhase phase = SteppingGait(gait);
+  phase.RequestStop();
+  for (int step = 0; step < 3; ++step) {
+    phase.UpdateStopped(0.0, 0.0);
+    EXPECT_FALSE(phase.stopped());
+    phase.SwitchStance();
+  }
+  phase.UpdateStopped(0.1, 0.0);  // still moving: not stopped
+  EXPECT_FALSE(phase.stopped());
+  phase.UpdateStopped(0.0, 0.0);
+  EXPECT_TRUE(phase.stopped());
+}
+
+TEST(GaitPhaseTest, DampingIsNeverLeft) {
+  GaitPhase phase(GaitSettings{}, kPeriod_s);
+  phase.EnterDamping();
+  EXPECT_FALSE(phase.MaybeStartStepping(100.0));
+  EXPECT_EQ(phase.mode(), GaitMode::kDamping);
+}
+
+}  // namespace
+}  // namespace lipwalk::control

@@ -1,0 +1,137 @@
+// The joint output stage: the limp stance ankle (exactly zero torque), the Kd ramp after
+// touchdown, the swing-only feed-forward, limits and their counters.
+
+#include "control/joint_output.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+
+#include "control_testing.h"
+
+namespace lipwalk::control {
+namespace {
+
+using robot::Side;
+using testing::Model;
+
+constexpr double kPeriod_s = 0.001;
+
+struct Fixture {
+  Fixture() : output(Model(), pd, kPeriod_s) {
+    q = testing::StandingMeasurement().joint_position_rad;
+    output.Reset(q);
+  }
+  int Leg(Side side, robot::LegJoint joint) const { return Model().leg(side, joint).actuator_id; }
+  int Dof(int actuator) const { return Model().actuated(actuator).dof_address; }
+  PdSettings pd;
+  JointOutput output;
+  JointVector q;
+  JointVector qdot = JointVector::Constant(0.3);  // every joint moving: Kd acts everywhere
+  Eigen::VectorXd qvel_desired = Eigen::VectorXd::Zero(Model().nv());
+  Eigen::VectorXd feedforward = Eigen::VectorXd::Constant(Model().nv(), 0.7);
+};
+
+TEST(JointOutputTest, TheStanceAnkleGetsExactlyZeroTorqueWhileStepping) {
+  Fixture f;
+  for (Side stance : {Side::kLeft, Side::kRight}) {
+    const TorqueCommand& torque =
+        f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, stance, 1.0);
+    EXPECT_EQ(torque.torque_Nm(f.Leg(stance, robot::kAnklePitch)), 0.0);
+    EXPECT_EQ(torque.torque_Nm(f.Leg(stance, robot::kAnkleRoll)), 0.0);
+    EXPECT_NE(torque.torque_Nm(f.Leg(robot::Other(stance), robot::kAnklePitch)), 0.0);
+  }
+  // Standing: both ankles are actuated.
+  const TorqueCommand& torque =
+      f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, false, Side::kLeft, 1.0);
+  EXPECT_NE(torque.torque_Nm(f.Leg(Side::kLeft, robot::kAnklePitch)), 0.0);
+}
+
+TEST(JointOutputTest, TheNewStanceLegsKdRampsInAfterTouchdown) {
+  Fixture f;
+  f.feedforward.setZero();
+  const int knee = f.Leg(Side::kLeft, robot::kKnee);
+  const double full = -f.pd.knee.kd_Nms_per_rad * f.qdot(knee);  // q = q_d: only the Kd term
+  auto knee_torque = [&](double since_touchdown_s) {
+    return f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, Side::kLeft,
+                            since_touchdown_s)
+        .torque_Nm(knee);
+  };
+  EXPECT_EQ(knee_torque(0.0), 0.0);
+  EXPECT_NEAR(knee_torque(0.5 * f.pd.stance_kd_ramp_s), 0.5 * full, 1e-12);
+  EXPECT_NEAR(knee_torque(f.pd.stance_kd_ramp_s), full, 1e-12);
+  EXPECT_NEAR(knee_torque(1.0), full, 1e-12);
+  // The swing leg is not ramped.
+  const int swing_knee = f.Leg(Side::kRight, robot::kKnee);
+  EXPECT_NEAR(f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, Side::kLeft, 0.0)
+                  .torque_Nm(swing_knee),
+              -f.pd.knee.kd_Nms_per_rad * f.qdot(swing_knee), 1e-12);
+}
+
+TEST(JointOutputTest, FeedForwardActsOnTheSwingLegOnly) {
+  Fixture f;
+  f.qdot.setZero();
+  const TorqueCommand& torque =
+      f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, Side::kLeft, 1.0);
+  for (int j = 0; j < robot::kLegJointCount; ++j) {
+    const auto joint = static_cast<robot::LegJoint>(j);
+    EXPECT_NEAR(torque.torque_Nm(f.Leg(Side::kRight, joint)), 0.7, 1e-12) << j;
+    if (j < robot::kAnklePitch) EXPECT_EQ(torque.torque_Nm(f.Leg(Side::kLeft, joint)), 0.0) << j;
+  }
+}
+
+TEST(JointOutputTest, TorquesStayWithinTheMotorLimitsAndSaturationsAreCounted) {
+  Fixture f;
+  JointVector far = f.q;
+  far.array() += 0.4;  // a large position error on every joint
+  f.output.Reset(far);
+  const TorqueCommand& torque =
+      f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, false, Side::kLeft, 1.0);
+  int saturated = 0;
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const double limit = Model().actuated(a).torque_limit_Nm;
+    EXPECT_LE(std::abs(torque.torque_Nm(a)), limit);
+    if (std::abs(torque.torque_Nm(a)) == limit) ++saturated;
+  }
+  EXPECT_GT(saturated, 0);
+  EXPECT_EQ(f.output.torque_saturations(), saturated);
+}
+
+TEST(JointOutputTest, TheReferenceIntegratesTheIkVelocityWithinItsBounds) {
+  Fixture f;
+  const int hip = f.Leg(Side::kRight, robot::kHipPitch);
+  f.qvel_desired(f.Dof(hip)) = 2.0;
+  f.output.IntegrateReference(f.qvel_desired, f.q, false, Side::kLeft);
+  EXPECT_NEAR(f.output.reference_rad()(hip), f.q(hip) + kPeriod_s * 2.0, 1e-15);
+  EXPECT_EQ(f.output.reference_clamps(), 0);
+  // Far from the measurement: held at max_reference_offset_rad, counted.
+  for (int tick = 0; tick < 1000; ++tick) {
+    f.output.IntegrateReference(f.qvel_desired, f.q, false, Side::kLeft);
+  }
+  const robot::JointIndex& joint = Model().actuated(hip);
+  EXPECT_LE(f.output.reference_rad()(hip), f.q(hip) + f.pd.max_reference_offset_rad + 1e-15);
+  EXPECT_LE(f.output.reference_rad()(hip), joint.position_max_rad);
+  EXPECT_GT(f.output.reference_clamps(), 0);
+}
+
+TEST(JointOutputTest, WhileSteppingTheStanceAnkleReferenceFollowsTheMeasurement) {
+  Fixture f;
+  const int ankle = f.Leg(Side::kLeft, robot::kAnklePitch);
+  f.qvel_desired(f.Dof(ankle)) = 1.0;
+  JointVector moved = f.q;
+  moved(ankle) += 0.05;
+  f.output.IntegrateReference(f.qvel_desired, moved, true, Side::kLeft);
+  EXPECT_EQ(f.output.reference_rad()(ankle), moved(ankle));
+}
+
+TEST(JointOutputTest, DampingOpposesTheRateAndIgnoresANonFiniteOne) {
+  Fixture f;
+  JointVector qdot = JointVector::Constant(0.2);
+  qdot(3) = std::numeric_limits<double>::quiet_NaN();
+  const TorqueCommand& torque = f.output.DampingTorques(qdot);
+  EXPECT_EQ(torque.torque_Nm(3), 0.0);
+  EXPECT_DOUBLE_EQ(torque.torque_Nm(0), -f.pd.damping_mode_kd_Nms_per_rad * 0.2);
+}
+
+}  // namespace
+}  // namespace lipwalk::control

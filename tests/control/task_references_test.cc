@@ -1,0 +1,94 @@
+// The reference stage: the swing foot leaves from lift-off, is over its target by the end of its
+// horizontal motion and lands there; the CoM height is z0 over the stance foot; standing holds
+// both feet and the CoM.
+
+#include "control/task_references.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace lipwalk::control {
+namespace {
+
+TaskReferences::Stepping StateAt(double swing_time_s) {
+  TaskReferences::Stepping state{};
+  state.stance = robot::Side::kLeft;
+  state.com_W = Eigen::Vector3d(0.1, -0.05, 0.93);
+  state.stance_foot_W = Eigen::Vector3d(0.0, 0.1, 0.02);
+  state.com_velocity_H = Eigen::Vector2d(0.2, -0.1);
+  state.swing_time_s = swing_time_s;
+  state.touchdown_heading_rad = 0.3;
+  return state;
+}
+
+TEST(TaskReferencesTest, TheSwingFootGoesFromLiftOffToTheLandingPoint) {
+  const GaitSettings gait;
+  TaskReferences references(gait);
+  const Eigen::Vector3d liftoff_W(-0.1, -0.12, 0.0);
+  references.StartSwing(liftoff_W, gait.step_time_s);
+  const Eigen::Vector3d stance_W = StateAt(0).stance_foot_W;
+  const Eigen::Vector2d u_H(0.25, -0.22);
+  const double heading = 0.3;
+  const Eigen::Matrix2d R_WH = Eigen::Rotation2Dd(heading).toRotationMatrix();
+  references.SetLanding(stance_W, R_WH, u_H);
+  const Eigen::Vector2d target_xy = stance_W.head<2>() + R_WH * u_H;
+  EXPECT_NEAR((references.swing_target_W().head<2>() - target_xy).norm(), 0.0, 1e-15);
+  EXPECT_DOUBLE_EQ(references.swing_target_W().z(), stance_W.z() - gait.landing_depth_m);
+
+  ik::IkTargets targets;
+  references.FillStepping(StateAt(0.0), heading, 0.0, &targets);
+  EXPECT_NEAR((targets.swing_position_W - liftoff_W).norm(), 0.0, 1e-12);
+  // The horizontal motion is over at swing_horizontal_finish_phase x T, the foot still up.
+  references.FillStepping(StateAt(gait.swing_horizontal_finish_phase * gait.step_time_s), heading,
+                          0.0, &targets);
+  EXPECT_NEAR((targets.swing_position_W.head<2>() - target_xy).norm(), 0.0, 1e-12);
+  EXPECT_GT(targets.swing_position_W.z(), references.swing_target_W().z() + 1e-3);
+  references.FillStepping(StateAt(gait.step_time_s), heading, 0.0, &targets);
+  EXPECT_NEAR((targets.swing_position_W - references.swing_target_W()).norm(), 0.0, 1e-12);
+  EXPECT_NEAR(targets.swing_velocity_W.norm(), 0.0, 1e-9);
+  EXPECT_EQ(references.swing_reference_W(), targets.swing_position_W);
+}
+
+TEST(TaskReferencesTest, TheSwingApexIsTheClearance) {
+  const GaitSettings gait;
+  TaskReferences references(gait);
+  references.StartSwing(Eigen::Vector3d::Zero(), gait.step_time_s);
+  references.SetLanding(Eigen::Vector3d::Zero(), Eigen::Matrix2d::Identity(),
+                        Eigen::Vector2d(0.2, -0.2));
+  double apex = -1.0;
+  ik::IkTargets targets;
+  for (int i = 0; i <= 300; ++i) {
+    references.FillStepping(StateAt(i * gait.step_time_s / 300), 0.0, 0.0, &targets);
+    apex = std::max(apex, targets.swing_position_W.z());
+  }
+  EXPECT_NEAR(apex, gait.swing_clearance_m, 0.01);
+}
+
+TEST(TaskReferencesTest, CoMTorsoAndLandingOrientationFollowTheirReferences) {
+  const GaitSettings gait;
+  TaskReferences references(gait);
+  references.StartSwing(Eigen::Vector3d::Zero(), gait.step_time_s);
+  ik::IkTargets targets;
+  const TaskReferences::Stepping state = StateAt(0.1);
+  references.FillStepping(state, 0.2, 0.4, &targets);
+  EXPECT_FALSE(targets.double_support);
+  EXPECT_EQ(targets.stance, robot::Side::kLeft);
+  EXPECT_DOUBLE_EQ(targets.com_position_W.z(), state.stance_foot_W.z() + gait.com_height_m);
+  EXPECT_EQ(targets.com_position_W.head<2>(), state.com_W.head<2>());
+  EXPECT_NEAR(targets.torso_orientation_W.angularDistance(
+                  Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()))),
+              0.0, 1e-12);
+  EXPECT_EQ(targets.torso_angular_velocity_W, Eigen::Vector3d(0, 0, 0.4));
+  EXPECT_NEAR(targets.swing_orientation_W.angularDistance(Eigen::Quaterniond(
+                  Eigen::AngleAxisd(state.touchdown_heading_rad, Eigen::Vector3d::UnitZ()))),
+              0.0, 1e-12);
+
+  references.FillStanding({Eigen::Vector3d(0.01, 0.0, 0.95)}, 0.0, 0.0, &targets);
+  EXPECT_TRUE(targets.double_support);
+  EXPECT_EQ(targets.com_position_W, Eigen::Vector3d(0.01, 0.0, 0.95));
+  EXPECT_EQ(targets.com_velocity_W, Eigen::Vector3d::Zero());
+}
+
+}  // namespace
+}  // namespace lipwalk::control

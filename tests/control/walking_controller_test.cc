@@ -1,0 +1,108 @@
+// The wired controller without a simulator: torques are held on an invalid measurement, a
+// burst of them ends in damping, and a tick allocates nothing on the heap.
+
+#include "control/walking_controller.h"
+
+#include <gtest/gtest.h>
+
+#include <limits>
+#include <random>
+
+#include "control_testing.h"
+
+// Operator new, mju_malloc and (outside the sanitizers) malloc are counted, once per executable.
+#include "../common/heap_counter.h"
+#include "../common/mujoco_heap_hook.h"
+
+namespace lipwalk::control {
+namespace {
+
+using test_support::HeapAllocations;
+using testing::Model;
+using testing::StandingMeasurement;
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+TEST(WalkingControllerTest, AnInvalidMeasurementHoldsTheLastTorquesAndIsCounted) {
+  std::mt19937_64 rng(7);
+  WalkingController controller(Model(), WalkingSettings{}, rng);
+  Measurement m = StandingMeasurement();
+  TorqueCommand last;
+  for (int tick = 0; tick < 50; ++tick) {
+    m.time_s = tick * 0.001;
+    last = controller.Step(m, WalkCommand{});
+  }
+  Measurement bad = m;
+  bad.time_s += 0.001;
+  bad.joint_velocity_radps(4) = kNaN;
+  const TorqueCommand held = controller.Step(bad, WalkCommand{});
+  EXPECT_EQ(held.torque_Nm, last.torque_Nm);
+  EXPECT_EQ(controller.telemetry().invalid_measurements, 1);
+  EXPECT_EQ(controller.telemetry().mode, GaitMode::kStanding);
+  // A valid one resets the run of invalid ones.
+  m.time_s = bad.time_s + 0.001;
+  controller.Step(m, WalkCommand{});
+  EXPECT_EQ(controller.telemetry().consecutive_invalid_measurements, 0);
+}
+
+TEST(WalkingControllerTest, ARunOfInvalidMeasurementsEndsInDamping) {
+  std::mt19937_64 rng(7);
+  const WalkingSettings settings;
+  WalkingController controller(Model(), settings, rng);
+  Measurement m = StandingMeasurement();
+  controller.Step(m, WalkCommand{});
+  Measurement bad = m;
+  bad.imu_orientation_W.coeffs()(0) = kNaN;
+  bad.joint_velocity_radps.setConstant(0.5);
+  bad.joint_velocity_radps(2) = kNaN;
+  for (int i = 0; i < kMaxConsecutiveInvalidMeasurements; ++i) controller.Step(bad, WalkCommand{});
+  EXPECT_TRUE(controller.telemetry().invalid_measurement_fault);
+  EXPECT_EQ(controller.telemetry().mode, GaitMode::kDamping);
+  const TorqueCommand& torque = controller.Step(bad, WalkCommand{});
+  EXPECT_EQ(torque.torque_Nm(2), 0.0);  // its rate is not finite
+  EXPECT_DOUBLE_EQ(torque.torque_Nm(0), -settings.pd.damping_mode_kd_Nms_per_rad * 0.5);
+  // Damping is for good, whatever comes next.
+  controller.Step(m, WalkCommand{});
+  EXPECT_EQ(controller.telemetry().mode, GaitMode::kDamping);
+}
+
+TEST(WalkingControllerTest, StandsThenStepsOnTheMeasurementsClock) {
+  std::mt19937_64 rng(7);
+  const WalkingSettings settings;
+  WalkingController controller(Model(), settings, rng);
+  Measurement m = StandingMeasurement(5.0);  // the clock need not start at zero
+  const int ticks = static_cast<int>(std::lround(settings.gait.stand_s / 0.001));
+  for (int tick = 0; tick < ticks; ++tick) {
+    m.time_s = 5.0 + tick * 0.001;
+    controller.Step(m, WalkCommand{});
+    ASSERT_EQ(controller.telemetry().mode, GaitMode::kStanding) << tick;
+  }
+  m.time_s = 5.0 + settings.gait.stand_s;
+  controller.Step(m, WalkCommand{});
+  EXPECT_EQ(controller.telemetry().mode, GaitMode::kStepping);
+  EXPECT_EQ(controller.telemetry().stance, robot::Side::kLeft);
+}
+
+TEST(WalkingControllerTest, ATickAllocatesNothingOnTheHeap) {
+  std::mt19937_64 rng(7);
+  const WalkingSettings settings;
+  WalkingController controller(Model(), settings, rng);
+  Measurement m = StandingMeasurement();
+  // Standing and stepping ticks (the feet report contact: steps end at touchdown_min_phase).
+  for (int tick = 0; tick < 20; ++tick) {
+    m.time_s = tick * 0.001;
+    controller.Step(m, WalkCommand{0.2, 0.0, 0.1});
+  }
+  const long before = HeapAllocations();
+  const int ticks = static_cast<int>(std::lround((settings.gait.stand_s + 1.0) / 0.001));
+  for (int tick = 20; tick < ticks; ++tick) {
+    m.time_s = tick * 0.001;
+    controller.Step(m, WalkCommand{0.2, 0.0, 0.1});
+  }
+  EXPECT_EQ(controller.telemetry().mode, GaitMode::kStepping);
+  EXPECT_GT(controller.telemetry().steps, 0);
+  EXPECT_EQ(HeapAllocations() - before, 0);
+}
+
+}  // namespace
+}  // namespace lipwalk::control
