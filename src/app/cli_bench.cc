@@ -103,6 +103,7 @@ nlohmann::json BenchLoop(double duration_s) {
   nlohmann::json json;
   json["realtime_factor"] = summary.realtime_factor;
   json["controller_share"] = summary.controller_share;
+  json["physics_share"] = summary.physics_share;
   json["simulated_s"] = summary.duration_s;
   json["wall_s"] = summary.wall_time_s;
   json["fell"] = summary.fell;

@@ -65,11 +65,13 @@ int RunVideoCommand(const VideoOptions& options) {
   sim::RunOptions run_options;
   run_options.out_dir = options.out_dir;
   run_options.progress = !options.quiet;
-  run_options.on_tick = [&video](const mjData& d, const control::ControllerTelemetry& telemetry) {
-    video.OnTick(d, telemetry);
-  };
-  const sim::WalkSummary summary =
-      sim::RunWalk(scenario, ToWalkingSettings(walk_config), run_options);
+  // The walk runner's loop, a frame rendered after each tick that is due one.
+  sim::WalkSession session(scenario, ToWalkingSettings(walk_config), run_options);
+  while (!session.done()) {
+    session.Tick();
+    video.OnTick(session.state(), session.telemetry());
+  }
+  const sim::WalkSummary summary = session.Finish();
   const int frames = video.Finish();
 
   nlohmann::json out = nlohmann::json::parse(sim::SummaryJson(summary));

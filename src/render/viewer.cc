@@ -16,7 +16,7 @@
 #include "render/gl_context.h"
 #include "render/scene_renderer.h"
 #include "robot/robot_model.h"
-#include "sim/mujoco_robot.h"
+#include "sim/walk_session.h"
 
 namespace lipwalk::render {
 namespace {
@@ -28,7 +28,6 @@ constexpr double kMaxVx_mps = 1.5;  // the configuration's ranges (src/config/wa
 constexpr double kMaxVy_mps = 0.6;
 constexpr double kPushForce_N = 150.0;
 constexpr double kPushDuration_s = 0.1;
-constexpr double kDampingAfterFall_s = 0.5;  // as the walk runner: damp, then stop simulating
 constexpr double kVelocityFilter_s = 0.5;
 constexpr double kFrameTime_s = 1.0 / 60.0;
 // Wall-clock budget for simulating one frame's worth of time; beyond it the viewer goes on in slow
@@ -42,28 +41,35 @@ std::string Format(const char* format, double a, double b = 0.0) {
   return text;
 }
 
-robot::RobotModel LoadWorld(const sim::WalkScenario& scenario) {
-  robot::RobotModel world = robot::RobotModel::Load(
+// The renderer's own copy of the model: the geometry of the simulated world.
+robot::RobotModel LoadRenderModel(const sim::WalkScenario& scenario) {
+  return robot::RobotModel::Load(
       scenario.model_path.empty() ? robot::RobotModel::DefaultScenePath() : scenario.model_path);
-  mjModel& m = world.mutable_mj();
-  for (int geom : {world.floor_geom(), world.foot_geom(robot::Side::kLeft),
-                   world.foot_geom(robot::Side::kRight)}) {
-    m.geom_friction[3 * geom] = scenario.friction;
-  }
-  return world;
+}
+
+// The session's scenario: the world of the configuration, the first command, no end; the keys
+// add commands and pushes to its schedule as they come.
+sim::WalkScenario InteractiveScenario(const sim::WalkScenario& configured) {
+  sim::WalkScenario scenario = configured;
+  const sim::CommandSegment& first = configured.command.front();
+  scenario.command = {sim::CommandSegment{0.0, first.vx_mps, first.vy_mps, 0.0}};
+  scenario.disturbances.clear();
+  scenario.fault = sim::MeasurementFault{};
+  scenario.stop_at_end_s = 0.0;
+  return scenario;
 }
 
 class Viewer {
  public:
   explicit Viewer(const ViewerOptions& options)
       : options_(options),
-        world_(LoadWorld(options.scenario)),
-        controller_model_(robot::RobotModel::Load(world_.path())),
+        scenario_(InteractiveScenario(options.scenario)),
+        render_model_(LoadRenderModel(options.scenario)),
         window_(WindowOptions{options.width, options.height,
                               "lipwalk view: arrows command, P push, Space pause, R reset, Esc quit",
                               true},
                 "lipwalk view"),
-        renderer_(world_, /*offscreen=*/false) {
+        renderer_(render_model_, /*offscreen=*/false) {
     glfwSetWindowUserPointer(window_.get(), this);
     glfwSetKeyCallback(window_.get(), [](GLFWwindow* window, int key, int, int action, int mods) {
       static_cast<Viewer*>(glfwGetWindowUserPointer(window))->OnKey(key, action, mods);
@@ -84,10 +90,13 @@ class Viewer {
   void Draw(const mjrRect& viewport);
   void OnKey(int key, int action, int mods);
   void OnScroll(double dy);
-  double time_since_reset() const { return robot_->data().mj().time - reset_time_s_; }
+  double time_since_reset() const { return session_->time_s(); }
   // Fell, damped for a moment, now lying still: nothing left to simulate until a reset.
-  bool stopped() const {
-    return fell_ && robot_->data().mj().time >= fall_time_s_ + kDampingAfterFall_s;
+  bool stopped() const { return session_->done(); }
+  // The keys' command from now on.
+  void CommandChanged() {
+    session_->schedule().AddCommand(
+        sim::CommandSegment{session_->time_s(), command_.vx_mps, command_.vy_mps, 0.0});
   }
   bool exit_due() const {
     return options_.exit_after_s > 0.0 &&
@@ -95,20 +104,15 @@ class Viewer {
   }
 
   ViewerOptions options_;
-  robot::RobotModel world_;
-  const robot::RobotModel controller_model_;
+  const sim::WalkScenario scenario_;
+  const robot::RobotModel render_model_;
   GlWindow window_;  // before the renderer: it needs the OpenGL context
   SceneRenderer renderer_;
-  std::unique_ptr<sim::MujocoRobot> robot_;
-  std::unique_ptr<control::WalkingController> controller_;
+  std::unique_ptr<sim::WalkSession> session_;  // the walk runner's loop, a new one per reset
 
-  control::WalkCommand command_;
+  control::WalkCommand command_;  // shown; the session's schedule holds it
   bool paused_ = false;
-  bool fell_ = false;
-  double fall_time_s_ = -1.0;
-  double reset_time_s_ = 0.0;
   double push_until_s_ = -1.0;
-  double push_force_y_N_ = 0.0;
   Eigen::Vector2d filtered_velocity_ = Eigen::Vector2d::Zero();
   // Real-time pacing: the simulated and the wall time at the last synchronisation.
   double sync_sim_s_ = 0.0;
@@ -118,47 +122,31 @@ class Viewer {
 };
 
 void Viewer::Reset() {
-  robot_ = std::make_unique<sim::MujocoRobot>(world_);  // at the stand key
-  std::mt19937_64 rng(options_.scenario.regulator_seed);
-  controller_ =
-      std::make_unique<control::WalkingController>(controller_model_, options_.settings, rng);
-  const sim::CommandSegment& first = options_.scenario.command.front();
+  sim::RunOptions run_options;
+  run_options.endless = true;
+  session_ = std::make_unique<sim::WalkSession>(scenario_, options_.settings, run_options);
+  const sim::CommandSegment& first = scenario_.command.front();
   command_ = control::WalkCommand{first.vx_mps, first.vy_mps};
-  fell_ = false;
-  fall_time_s_ = -1.0;
   push_until_s_ = -1.0;
-  reset_time_s_ = robot_->data().mj().time;
   filtered_velocity_.setZero();
   resync_ = true;
   // Positions of the stand pose for drawing (mj_step1 recomputes them; no dynamics touched).
-  mj_kinematics(&world_.mj(), &robot_->data().mj());
-  mj_comPos(&world_.mj(), &robot_->data().mj());
-  renderer_.CenterOn(robot_->data().mj());
+  sim::MujocoRobot& robot = session_->robot();
+  mj_kinematics(&robot.model().mj(), &robot.data().mj());
+  mj_comPos(&robot.model().mj(), &robot.data().mj());
+  renderer_.CenterOn(session_->state());
 }
 
 void Viewer::Tick() {
-  sim::MujocoRobot& robot = *robot_;
-  robot.BeginTick();
-  const control::Measurement& measurement = robot.Read();
-  const bool pushing = measurement.time_s < push_until_s_;
-  robot.SetTorsoForce(Eigen::Vector3d(0.0, pushing ? push_force_y_N_ : 0.0, 0.0));
-  const control::TorqueCommand& torque = controller_->Step(measurement, command_);
-  robot.Write(torque);
-  robot.FinishTick();
-
-  const mjData& d = robot.data().mj();
-  const double alpha = std::min(1.0, robot.control_dt_s() / kVelocityFilter_s);
+  session_->Tick();
+  const mjData& d = session_->state();
+  const double alpha = std::min(1.0, session_->robot().control_dt_s() / kVelocityFilter_s);
   filtered_velocity_ += alpha * (Eigen::Vector2d(d.qvel[0], d.qvel[1]) - filtered_velocity_);
-  if (!fell_ && sim::TorsoFallen(d)) {
-    fell_ = true;
-    fall_time_s_ = d.time;
-    controller_->EnterDampingMode();
-  }
 }
 
 void Viewer::AdvanceToWallClock() {
   const Clock::time_point now = Clock::now();
-  const mjData& d = robot_->data().mj();
+  const mjData& d = session_->state();
   if (resync_) {
     sync_sim_s_ = d.time;
     sync_wall_ = now;
@@ -177,12 +165,12 @@ void Viewer::AdvanceToWallClock() {
 }
 
 void Viewer::Draw(const mjrRect& viewport) {
-  const mjData& d = robot_->data().mj();
-  const control::ControllerTelemetry& telemetry = controller_->telemetry();
+  const mjData& d = session_->state();
+  const control::ControllerTelemetry& telemetry = session_->telemetry();
   std::string status = telemetry.mode == control::GaitMode::kStanding   ? "standing"
                        : telemetry.mode == control::GaitMode::kStepping ? "stepping"
                                                                         : "damping";
-  if (fell_) status = "FELL (R resets)";
+  if (session_->judge().fell()) status = "FELL (R resets)";
   if (paused_) status += ", PAUSED";
   if (d.time < push_until_s_) status += ", PUSH";
   OverlayText state;
@@ -219,8 +207,10 @@ void Viewer::OnKey(int key, int action, int mods) {
       break;
     case GLFW_KEY_P:
       if (action == GLFW_PRESS) {
-        push_force_y_N_ = (mods & GLFW_MOD_SHIFT) ? -kPushForce_N : kPushForce_N;
-        push_until_s_ = robot_->data().mj().time + kPushDuration_s;
+        const double force_y_N = (mods & GLFW_MOD_SHIFT) ? -kPushForce_N : kPushForce_N;
+        session_->schedule().AddPush(sim::Disturbance{
+            session_->time_s(), Eigen::Vector3d(0.0, force_y_N, 0.0), kPushDuration_s});
+        push_until_s_ = session_->time_s() + kPushDuration_s;
       }
       break;
     case GLFW_KEY_SPACE:
@@ -241,6 +231,9 @@ void Viewer::OnKey(int key, int action, int mods) {
   // Commands stay on the 0.05 grid despite floating-point sums.
   command_.vx_mps = std::round(command_.vx_mps / kCommandStep_mps) * kCommandStep_mps;
   command_.vy_mps = std::round(command_.vy_mps / kCommandStep_mps) * kCommandStep_mps;
+  if (key == GLFW_KEY_UP || key == GLFW_KEY_DOWN || key == GLFW_KEY_LEFT || key == GLFW_KEY_RIGHT) {
+    CommandChanged();
+  }
 }
 
 void Viewer::OnScroll(double dy) {
@@ -274,8 +267,8 @@ ViewerResult Viewer::Run() {
   }
   ViewerResult result;
   result.time_s = time_since_reset();
-  result.fell = fell_;
-  result.steps = controller_->telemetry().steps;
+  result.fell = session_->judge().fell();
+  result.steps = session_->telemetry().steps;
   result.frames = frames_;
   return result;
 }

@@ -6,8 +6,9 @@
 //   Space          pause / resume              R              reset (new controller, stand key)
 //   Esc            quit                        mouse wheel    zoom
 // The command, the time, the measured base velocity, the stance foot and the fall status are
-// drawn on screen. The loop is the walk runner's (BeginTick, Read, Step, Write, FinishTick, the
-// same fall criterion and fail-safe), with the command from the keys instead of a schedule.
+// drawn on screen. The loop is the walk runner's (a sim::WalkSession: the configured world, the
+// same fall criterion and fail-safe, no end time); the keys add commands and pushes to its
+// schedule instead of the configured ones.
 //
 // For tests: `exit_after_s` > 0 runs that many simulated seconds, saves a screenshot of the
 // window (PNG) if a path is given, and returns.

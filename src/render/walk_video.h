@@ -1,7 +1,8 @@
 #pragma once
-// A walk rendered to MP4 while it runs: plugged into the walk runner's per-tick hook
-// (sim::RunOptions::on_tick), it renders offscreen at a fixed frame rate with a camera following
-// the torso, overlays the time and the command, and pipes the frames to ffmpeg.
+// A walk rendered to MP4 while it runs: called after every tick of the walk (`lipwalk video`
+// ticks a sim::WalkSession and calls OnTick; sim::RunOptions::on_tick works too), it renders
+// offscreen at a fixed frame rate with a camera following the torso, overlays the time and the
+// command, and pipes the frames to ffmpeg.
 //
 // Frame k shows the state at t = k / fps (k = 0 .. round(duration * fps) - 1), so a run of
 // D seconds gives exactly round(D * fps) frames (fewer if the robot fell and the run stopped).
@@ -40,7 +41,7 @@ class WalkVideo {
   WalkVideo(const robot::RobotModel& model, const VideoSettings& settings,
             std::vector<sim::CommandSegment> schedule);
 
-  // The walk runner's hook: called after every control tick.
+  // After every control tick of the walk.
   void OnTick(const mjData& d, const control::ControllerTelemetry& telemetry);
 
   // Ends the video and renames it into place; returns the number of frames.

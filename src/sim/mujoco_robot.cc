@@ -1,32 +1,45 @@
 #include "sim/mujoco_robot.h"
 
 #include <Eigen/Geometry>
+#include <chrono>
 #include <cmath>
+#include <string>
 
 #include "common/error.h"
 
 namespace lipwalk::sim {
+namespace {
 
-MujocoRobot::MujocoRobot(const robot::RobotModel& model) : model_(&model), data_(model) {
+using Clock = std::chrono::steady_clock;
+
+double SecondsSince(Clock::time_point start) {
+  return std::chrono::duration<double>(Clock::now() - start).count();
+}
+
+}  // namespace
+
+MujocoRobot::MujocoRobot(const robot::RobotModel& model, double control_dt_s)
+    : model_(&model), data_(model) {
   const double timestep = model.mj().opt.timestep;
-  substeps_ = static_cast<int>(std::lround(0.001 / timestep));
-  if (substeps_ < 1 || std::abs(substeps_ * timestep - 0.001) > 1e-9) {
+  substeps_ = static_cast<int>(std::lround(control_dt_s / timestep));
+  if (substeps_ < 1 || std::abs(substeps_ * timestep - control_dt_s) > 1e-9) {
     throw InputError("model file '" + model.path() + "': timestep " + std::to_string(timestep) +
-                     " s does not divide the 1 ms control period");
+                     " s does not divide the control period " + std::to_string(control_dt_s) +
+                     " s (control_dt_s)");
   }
   data_.ResetToStand(model);
 }
 
-void MujocoRobot::BeginTick() { mj_step1(&model_->mj(), &data_.mj()); }
-
-void MujocoRobot::FinishTick() {
-  const mjModel& m = model_->mj();
-  mjData& d = data_.mj();
-  mj_step2(&m, &d);
-  for (int i = 1; i < substeps_; ++i) mj_step(&m, &d);
+const control::Measurement& MujocoRobot::Read() {
+  const Clock::time_point start = Clock::now();
+  mj_step1(&model_->mj(), &data_.mj());
+  physics_s_ += SecondsSince(start);
+  Measure();
+  if (noisy_) AddNoise();
+  return measurement_;
 }
 
-const control::Measurement& MujocoRobot::Read() {
+void MujocoRobot::Measure() {
   const mjData& d = data_.mj();
   control::Measurement& out = measurement_;
   out.time_s = d.time;
@@ -50,26 +63,27 @@ const control::Measurement& MujocoRobot::Read() {
       }
     }
   }
-  if (noisy_) {
-    for (int a = 0; a < control::kActuatorCount; ++a) {
-      out.joint_position_rad(a) += noise_.encoder_rad * normal_(noise_rng_);
-      out.joint_velocity_radps(a) += noise_.encoder_velocity_radps * normal_(noise_rng_);
-    }
-    // Tilt error: a small rotation about a horizontal axis of the world, applied to the
-    // orientation (roll / pitch error; the heading is left exact).
-    const double ex = noise_.imu_tilt_rad * normal_(noise_rng_);
-    const double ey = noise_.imu_tilt_rad * normal_(noise_rng_);
-    const Eigen::Vector3d tilt(ex, ey, 0.0);
-    if (tilt.norm() > 0.0) {
-      out.imu_orientation_W =
-          Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())) *
-          out.imu_orientation_W;
-    }
-    for (int i = 0; i < 3; ++i) {
-      out.imu_angular_velocity_B(i) += noise_.gyro_radps * normal_(noise_rng_);
-    }
+}
+
+void MujocoRobot::AddNoise() {
+  control::Measurement& out = measurement_;
+  for (int a = 0; a < control::kActuatorCount; ++a) {
+    out.joint_position_rad(a) += noise_.encoder_rad * normal_(noise_rng_);
+    out.joint_velocity_radps(a) += noise_.encoder_velocity_radps * normal_(noise_rng_);
   }
-  return out;
+  // Tilt error: a small rotation about a horizontal axis of the world, applied to the
+  // orientation (roll / pitch error; the heading is left exact).
+  const double ex = noise_.imu_tilt_rad * normal_(noise_rng_);
+  const double ey = noise_.imu_tilt_rad * normal_(noise_rng_);
+  const Eigen::Vector3d tilt(ex, ey, 0.0);
+  if (tilt.norm() > 0.0) {
+    out.imu_orientation_W =
+        Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())) *
+        out.imu_orientation_W;
+  }
+  for (int i = 0; i < 3; ++i) {
+    out.imu_angular_velocity_B(i) += noise_.gyro_radps * normal_(noise_rng_);
+  }
 }
 
 void MujocoRobot::SetNoise(const Noise& noise, std::uint64_t seed) {
@@ -91,12 +105,28 @@ void MujocoRobot::Write(const control::TorqueCommand& command) {
   Eigen::Map<Eigen::VectorXd> ctrl(data_.mj().ctrl, model_->nu());
   if (delay_ticks_ == 0) {
     ctrl = command.torque_Nm;
-    return;
+  } else {
+    // The slot written now is read delay_ticks_ writes later (the oldest slot of the ring).
+    delay_line_[delay_head_] = command.torque_Nm;
+    delay_head_ = (delay_head_ + 1) % delay_line_.size();
+    ctrl = delay_line_[delay_head_];
   }
-  // The slot written now is read delay_ticks_ writes later (the oldest slot of the ring).
-  delay_line_[delay_head_] = command.torque_Nm;
-  delay_head_ = (delay_head_ + 1) % delay_line_.size();
-  ctrl = delay_line_[delay_head_];
+  const Clock::time_point start = Clock::now();
+  const mjModel& m = model_->mj();
+  mjData& d = data_.mj();
+  mj_step2(&m, &d);
+  for (int i = 1; i < substeps_; ++i) mj_step(&m, &d);
+  physics_s_ += SecondsSince(start);
+}
+
+BaseState MujocoRobot::base_state() const {
+  const mjData& d = data_.mj();
+  BaseState state;
+  state.time_s = d.time;
+  state.position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
+  state.orientation_W = Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
+  state.linear_velocity_W = Eigen::Map<const Eigen::Vector3d>(d.qvel);
+  return state;
 }
 
 void MujocoRobot::SetTorsoForce(const Eigen::Vector3d& force_W) {

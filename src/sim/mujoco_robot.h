@@ -1,7 +1,10 @@
 #pragma once
-// The MuJoCo backend of the robot interface, and the simulation that drives it: physics at the
-// model's timestep (0.5 ms), the controller at 1 kHz, called between mj_step1 and mj_step2 so
-// that it sees the kinematics of the state it acts on. No global callbacks.
+// The MuJoCo backend of the robot interface: physics at the model's timestep (0.5 ms), the
+// controller's period given by its settings (WalkingSettings::control_dt_s, a whole number of
+// timesteps). Read() runs mj_step1 of the period's first physics step and measures; Write()
+// applies the torques, finishes that step (mj_step2) and runs the period's remaining steps with
+// the same torques. The controller thus sees the kinematics of the state it acts on. One Read()
+// then one Write() per period. No global callbacks.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -10,12 +13,15 @@
 
 #include "control/robot_io.h"
 #include "robot/robot_model.h"
+#include "sim/command_schedule.h"
+#include "sim/walk_loop.h"
 
 namespace lipwalk::sim {
 
-class MujocoRobot final : public control::RobotInterface {
+class MujocoRobot final : public WalkBackend, public PushTarget {
  public:
-  explicit MujocoRobot(const robot::RobotModel& model);
+  // Throws InputError unless the model's timestep divides `control_dt_s`.
+  MujocoRobot(const robot::RobotModel& model, double control_dt_s);
 
   // Gaussian white noise on the measurement (standard deviations; all 0: exact), drawn from a
   // std::mt19937_64 seeded with `seed` (same seed, same noise). See sim::SensorNoise.
@@ -33,22 +39,24 @@ class MujocoRobot final : public control::RobotInterface {
 
   const control::Measurement& Read() override;
   void Write(const control::TorqueCommand& command) override;
-
-  // Physics steps of one control period: mj_step1 has run when Read() is called; Advance()
-  // finishes it (mj_step2) and runs the remaining substeps with the same torques.
-  void BeginTick();
-  void FinishTick();
-  int substeps() const { return substeps_; }
+  BaseState base_state() const override;  // MuJoCo's true state
 
   // An external force on the torso (W), held until changed.
-  void SetTorsoForce(const Eigen::Vector3d& force_W);
+  void SetTorsoForce(const Eigen::Vector3d& force_W) override;
 
+  const robot::RobotModel& model() const { return *model_; }
   robot::RobotData& data() { return data_; }
   const robot::RobotData& data() const { return data_; }
   double time_s() const { return data_.mj().time; }
   double control_dt_s() const { return substeps_ * model_->mj().opt.timestep; }
+  int substeps() const { return substeps_; }
+  // Wall time spent in MuJoCo's steps (mj_step1, mj_step2, mj_step) since construction.
+  double physics_seconds() const { return physics_s_; }
 
  private:
+  void Measure();
+  void AddNoise();
+
   const robot::RobotModel* model_;
   robot::RobotData data_;
   control::Measurement measurement_;
@@ -60,6 +68,7 @@ class MujocoRobot final : public control::RobotInterface {
   int delay_ticks_ = 0;
   std::vector<control::JointVector> delay_line_;  // ring buffer of delay_ticks_ + 1 commands
   std::size_t delay_head_ = 0;
+  double physics_s_ = 0.0;
 };
 
 }  // namespace lipwalk::sim

@@ -123,11 +123,12 @@ TEST(RobustnessTest, PersistentInvalidMeasurementsEndInDampingWithoutCrash) {
 TEST(RobustnessTest, ActuationLatencyDelaysTorquesByExactlyNTicks) {
   const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
   for (int delay : {0, 2, 3}) {
-    MujocoRobot robot(model);
+    MujocoRobot robot(model, control::WalkingSettings{}.control_dt_s);
     robot.SetActuationDelay(delay);
     for (int k = 0; k < 10; ++k) {
       control::TorqueCommand command;
       command.torque_Nm.setConstant(1.0 + k);
+      robot.Read();  // one Read() then one Write() per period
       robot.Write(command);
       const double expected = k < delay ? 0.0 : 1.0 + (k - delay);
       for (int a = 0; a < control::kActuatorCount; ++a) {

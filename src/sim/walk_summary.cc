@@ -1,0 +1,65 @@
+#include "sim/walk_summary.h"
+
+#include <nlohmann/json.hpp>
+
+namespace lipwalk::sim {
+namespace {
+
+nlohmann::json SegmentJson(const SegmentResult& s) {
+  // The measured values only for a segment the run completed; null otherwise.
+  auto measured = [&s](double value) {
+    return s.complete ? nlohmann::json(value) : nlohmann::json();
+  };
+  nlohmann::json json = {{"t_start_s", s.t_start_s},
+                         {"t_end_s", s.t_end_s},
+                         {"cmd_vx_mps", s.cmd_vx_mps},
+                         {"cmd_vy_mps", s.cmd_vy_mps},
+                         {"cmd_yaw_rate_radps", s.cmd_yaw_rate_radps},
+                         {"window_start_s", s.window_start_s},
+                         {"complete", s.complete},
+                         {"mean_vx_mps", measured(s.mean_vx_mps)},
+                         {"mean_vy_mps", measured(s.mean_vy_mps)},
+                         {"error_vx_mps", measured(s.error_vx_mps)},
+                         {"error_vy_mps", measured(s.error_vy_mps)},
+                         {"mean_yaw_rate_radps", measured(s.mean_yaw_rate_radps)},
+                         {"error_yaw_rate_radps", measured(s.error_yaw_rate_radps)}};
+  return json;
+}
+
+}  // namespace
+
+std::string SummaryJson(const WalkSummary& summary) {
+  nlohmann::json json;
+  json["fell"] = summary.fell;
+  json["fall_time_s"] = summary.fell ? nlohmann::json(summary.fall_time_s) : nlohmann::json();
+  json["duration_s"] = summary.duration_s;
+  json["steps"] = summary.steps;
+  json["stopped"] = summary.stopped;
+  json["max_horizontal_drift_m"] = summary.max_horizontal_drift_m;
+  json["mean_lateral_error_after_10s"] = summary.mean_lateral_error;
+  json["realtime_factor"] = summary.realtime_factor;
+  json["controller_share"] = summary.controller_share;
+  json["physics_share"] = summary.physics_share;
+  json["wall_time_s"] = summary.wall_time_s;
+  json["fault_stop"] = summary.fault_stop;
+  json["fault_time_s"] =
+      summary.fault_stop ? nlohmann::json(summary.fault_time_s) : nlohmann::json();
+  nlohmann::json segments = nlohmann::json::array();
+  for (const SegmentResult& s : summary.segments) segments.push_back(SegmentJson(s));
+  json["segments"] = segments;
+  const control::ControllerTelemetry& c = summary.counters;
+  json["safety"] = {{"qp_failures", c.qp_failures},
+                    {"torque_saturations", c.torque_saturations},
+                    {"footstep_clamps", c.footstep_clamps},
+                    {"reference_clamps", c.reference_clamps},
+                    {"late_touchdowns", c.late_touchdowns},
+                    {"invalid_measurements", c.invalid_measurements},
+                    {"invalid_measurements_limit", control::kMaxConsecutiveInvalidMeasurements},
+                    {"invalid_measurement_fault", c.invalid_measurement_fault},
+                    {"command_clamps", c.command_clamps},
+                    {"tick_overruns", summary.tick_overruns},
+                    {"max_tick_ms", 1e3 * summary.max_tick_s}};
+  return json.dump(2);
+}
+
+}  // namespace lipwalk::sim
