@@ -18,6 +18,10 @@ import json
 import math
 import sys
 
+# Every log.csv column read here, by the header's names (the schema: sim::LogColumns(); test_sim
+# checks that each name here is there).
+LOG_COLUMNS = ("t", "base_x", "base_y", "base_z", "heading", "base_yaw", "cmd_vx", "cmd_vy",
+               "cmd_yaw_rate")
 
 def main():
     parser = argparse.ArgumentParser()
@@ -29,8 +33,14 @@ def main():
     parser.add_argument("--max-heading-error", type=float)
     parser.add_argument("--no-fall", action="store_true")
     args = parser.parse_args()
-    with open(f"{args.run_dir}/log.csv") as f:
-        rows = [{k: v for k, v in r.items()} for r in csv.DictReader(f)]
+    with open(f"{args.run_dir}/log.csv", newline="") as f:
+        reader = csv.DictReader(f)
+        missing = [c for c in LOG_COLUMNS if c not in (reader.fieldnames or [])]
+        if missing:
+            print(f"  {args.run_dir}/log.csv lacks the column(s): {', '.join(missing)}")
+            return 2
+        # Only the declared columns are kept: reading another one fails here, not silently.
+        rows = [{k: r[k] for k in LOG_COLUMNS} for r in reader]
     with open(f"{args.run_dir}/config.yaml") as f:
         duration = next(float(l.split(":")[1].split("#")[0]) for l in f if "duration_s:" in l)
     t = [float(r["t"]) for r in rows]

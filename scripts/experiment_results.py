@@ -48,6 +48,12 @@ PAPER_ADAPTATION = {"error_on_40s": 0.10, "error_on_240s": 0.06}
 # The anchor of the robustness issue: a Digit simulation study recovered from these while stepping.
 ROBUSTNESS_ANCHOR_NS = {"sagittal": 15.0, "lateral": 7.5}
 
+# Every log.csv column read here, by the header's names (the schema: sim::LogColumns(); test_sim
+# checks that each name here is there).
+LOG_COLUMNS = (["t", "steps", "base_x", "base_y", "cmd_vx", "lateral_error"]
+               + [f"{k}_{s}_{j}" for s in report.SIDES for j in report.PORTRAIT_JOINTS
+                  for k in ("q", "qd")])
+
 ADAPTATION_WINDOWS = {"40s": (35.0, 45.0), "240s": (235.0, 245.0)}
 PERIODICITY_WINDOW_S = 20.0
 
@@ -86,7 +92,7 @@ def load_runs(exp_dir):
         summary = report.load_summary(run_dir)
         if summary is None:
             raise InputError(f"'{run_dir}/summary.json' does not exist")
-        runs[run["name"]] = {"spec": run, "dir": run_dir, "log": report.load_log(run_dir),
+        runs[run["name"]] = {"spec": run, "dir": run_dir, "log": report.load_log(run_dir, LOG_COLUMNS),
                              "summary": summary}
     return manifest, runs
 

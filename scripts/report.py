@@ -32,10 +32,11 @@ LEG_JOINTS = ["hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch", "ankle_
 SIDES = ["left", "right"]
 PORTRAIT_JOINTS = ["hip_pitch", "hip_roll", "knee"]
 
-# Columns the report reads; the log has more.
+# Every log.csv column the report reads, by the header's names (the log has more; its schema is
+# sim::LogColumns() in src/sim/walk_log.cc, and test_sim checks that each name here is there).
 REQUIRED_COLUMNS = (
-    ["t", "base_x", "base_y", "base_z", "base_vx", "base_vy", "cmd_vx", "cmd_vy",
-     "cmd_applied_vx", "cmd_applied_vy", "stance", "mode", "steps", "lateral_error",
+    ["t", "base_x", "base_y", "base_vx", "base_vy", "cmd_vx", "cmd_vy",
+     "cmd_applied_vx", "cmd_applied_vy", "stance", "steps", "lateral_error",
      "lip_y_p", "lip_y_v", "y_star_p", "y_star_v", "stance_foot_x", "stance_foot_y"]
     + [f"{k}_{s}_{j}" for s in SIDES for j in LEG_JOINTS for k in ("q", "qd", "tau")])
 
@@ -53,7 +54,8 @@ class InputError(Exception):
 
 
 def load_log(run_dir, required=REQUIRED_COLUMNS):
-    """log.csv as {column: list}; floats except the stance column. Raises InputError."""
+    """log.csv as {column: list} for the `required` columns, found by the header's names; floats
+    except the stance column. Raises InputError."""
     path = os.path.join(run_dir, "log.csv")
     if not os.path.isdir(run_dir):
         raise InputError(f"'{run_dir}' is not a folder (expected the --out folder of "
@@ -69,14 +71,16 @@ def load_log(run_dir, required=REQUIRED_COLUMNS):
         missing = [c for c in required if c not in header]
         if missing:
             raise InputError(f"'{path}' lacks the column(s): {', '.join(missing)}")
-        columns = {name: [] for name in header}
+        wanted = [(header.index(name), name) for name in dict.fromkeys(required)]
+        columns = {name: [] for _, name in wanted}
         for line_no, row in enumerate(reader, start=2):
             if len(row) != len(header):
                 if not row:
                     continue
                 raise InputError(f"'{path}' line {line_no}: {len(row)} fields, header has "
                                  f"{len(header)}")
-            for name, value in zip(header, row):
+            for index, name in wanted:
+                value = row[index]
                 if name in STRING_COLUMNS:
                     columns[name].append(value)
                 else:
