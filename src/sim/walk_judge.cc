@@ -12,7 +12,7 @@ constexpr double kFallTorsoHeight_m = 0.55;
 constexpr double kFallTiltCos = 0.6427876;  // torso z axis more than 50 deg from vertical
 constexpr double kDampingAfterFall_s = 0.5;
 constexpr double kLateralErrorFrom_s = 10.0;  // the mean lateral error skips the start-up
-constexpr int kSampleEveryTicks = 10;
+constexpr double kSamplePeriod_s = 0.01;  // of the velocity samples
 
 }  // namespace
 
@@ -34,11 +34,12 @@ WalkJudge::WalkJudge(const WalkScenario& scenario, const BaseState& start, bool 
       duration_s_(scenario.duration_s),
       stop_at_end_s_(scenario.stop_at_end_s),
       record_velocity_(record_velocity),
+      sample_every_(std::max(1, static_cast<int>(std::lround(kSamplePeriod_s / control_dt_s)))),
       start_xy_m_(start.position_W.head<2>()),
       last_time_s_(start.time_s) {
   if (record_velocity_) {
     const long ticks = std::lround(scenario.duration_s / control_dt_s);
-    samples_.reserve(static_cast<std::size_t>(std::max(0L, ticks / kSampleEveryTicks + 2)));
+    samples_.reserve(static_cast<std::size_t>(std::max(0L, ticks / sample_every_ + 2)));
   }
 }
 
@@ -59,7 +60,7 @@ void WalkJudge::Record(const TickContext& tick) {
   }
   const Eigen::Vector2d base_xy = tick.base.position_W.head<2>();
   max_drift_m_ = std::max(max_drift_m_, (base_xy - start_xy_m_).norm());
-  if (!record_velocity_ || tick.index % kSampleEveryTicks != 0) return;
+  if (!record_velocity_ || tick.index % sample_every_ != 0) return;
   const double base_yaw_rad = robot::YawOf(tick.base.orientation_W.toRotationMatrix());
   double unwrapped = base_yaw_rad;
   if (!samples_.empty()) {

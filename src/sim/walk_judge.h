@@ -21,8 +21,8 @@ bool TorsoFallen(const mjData& d);
 
 class WalkJudge final : public LoopPart {
  public:
-  // `start`: the base before the first tick. `record_velocity`: keep the samples (every 10
-  // ticks) the segment means need, room for them reserved here from the scenario's duration and
+  // `start`: the base before the first tick. `record_velocity`: keep the samples (every 10 ms)
+  // the segment means need, room for them reserved here from the scenario's duration and
   // `control_dt_s` (false: an endless interactive run, nothing kept).
   WalkJudge(const WalkScenario& scenario, const BaseState& start, bool record_velocity,
             double control_dt_s);
@@ -40,7 +40,7 @@ class WalkJudge final : public LoopPart {
   // start and end, drift, lateral error and segments of WalkSummary (the rest is not the judge's).
   WalkSummary Verdict(const BaseState& end) const;
 
-  // One sample every 10 ticks (10 ms), for the segment means.
+  // One sample every 10 ms (a whole number of ticks), for the segment means.
   struct Sample {
     double t_s;
     Eigen::Vector2d base_xy;
@@ -58,6 +58,7 @@ class WalkJudge final : public LoopPart {
   double duration_s_;
   double stop_at_end_s_;
   bool record_velocity_;
+  int sample_every_;  // ticks between samples (10 ms)
   Eigen::Vector2d start_xy_m_;
   std::vector<Sample> samples_;
   double max_drift_m_ = 0.0;

@@ -25,15 +25,23 @@ void AddBaseAndCommandColumns(std::vector<LogColumn>* c) {
   c->push_back(Column("base_y", [](const LogRow& r) { return r.tick.base.position_W.y(); }));
   c->push_back(Column("base_z", [](const LogRow& r) { return r.tick.base.position_W.z(); }));
   c->push_back(Column("base_yaw", [](const LogRow& r) { return r.base_yaw_rad; }));
-  c->push_back(Column("base_vx", [](const LogRow& r) { return r.tick.base.linear_velocity_W.x(); }));
-  c->push_back(Column("base_vy", [](const LogRow& r) { return r.tick.base.linear_velocity_W.y(); }));
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::string name = std::string("base_v") + "xy"[axis];
+    c->push_back(Column(name, [axis](const LogRow& r) {
+      return r.tick.base.linear_velocity_W(axis);
+    }));
+  }
   c->push_back(Column("com_x", [](const LogRow& r) { return r.com_W.x(); }));
   c->push_back(Column("com_y", [](const LogRow& r) { return r.com_W.y(); }));
   c->push_back(Column("com_z", [](const LogRow& r) { return r.com_W.z(); }));
   c->push_back(Column("cmd_vx", [](const LogRow& r) { return r.tick.command.vx_mps; }));
   c->push_back(Column("cmd_vy", [](const LogRow& r) { return r.tick.command.vy_mps; }));
-  c->push_back(Column("cmd_applied_vx", [](const LogRow& r) { return T(r).command_applied.vx_mps; }));
-  c->push_back(Column("cmd_applied_vy", [](const LogRow& r) { return T(r).command_applied.vy_mps; }));
+  c->push_back(Column("cmd_applied_vx", [](const LogRow& r) {
+    return T(r).command_applied.vx_mps;
+  }));
+  c->push_back(Column("cmd_applied_vy", [](const LogRow& r) {
+    return T(r).command_applied.vy_mps;
+  }));
 }
 
 void AddFootstepColumns(std::vector<LogColumn>* c) {
@@ -82,7 +90,9 @@ void AddPushSwingAndHeadingColumns(std::vector<LogColumn>* c) {
     return std::asin(std::clamp(-r.base_rotation_W(2, 0), -1.0, 1.0));
   }));
   c->push_back(Column("heading", [](const LogRow& r) { return T(r).heading_rad; }));
-  c->push_back(Column("cmd_yaw_rate", [](const LogRow& r) { return r.tick.command.yaw_rate_radps; }));
+  c->push_back(Column("cmd_yaw_rate", [](const LogRow& r) {
+    return r.tick.command.yaw_rate_radps;
+  }));
   c->push_back(Column("cmd_applied_yaw_rate", [](const LogRow& r) {
     return T(r).command_applied.yaw_rate_radps;
   }));
@@ -100,9 +110,12 @@ const char* const kLegJointColumns[robot::kLegJointCount] = {
 void AddJointColumns(std::vector<LogColumn>* c) {
   for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
     for (int j = 0; j < robot::kLegJointCount; ++j) {
-      const std::string suffix = std::string("_") + robot::SideName(side) + "_" + kLegJointColumns[j];
+      const std::string suffix =
+          std::string("_") + robot::SideName(side) + "_" + kLegJointColumns[j];
       const auto joint = static_cast<robot::LegJoint>(j);
-      auto actuator = [side, joint](const LogRow& r) { return r.model.leg(side, joint).actuator_id; };
+      auto actuator = [side, joint](const LogRow& r) {
+        return r.model.leg(side, joint).actuator_id;
+      };
       c->push_back(Column("q" + suffix, [actuator](const LogRow& r) {
         return r.tick.measurement->joint_position_rad(actuator(r));
       }));

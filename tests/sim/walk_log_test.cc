@@ -77,7 +77,9 @@ TEST(WalkLogTest, EveryColumnTheScriptsReadIsInTheTable) {
   ASSERT_NE(pipe, nullptr);
   std::string output;
   char buffer[4096];
-  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) output.append(buffer, n);
+  for (std::size_t n; (n = std::fread(buffer, 1, sizeof(buffer), pipe)) > 0;) {
+    output.append(buffer, n);
+  }
   ASSERT_EQ(::pclose(pipe), 0) << command << "\n" << output;
   const std::set<std::string> table = TableNames();
   std::set<std::string> scripts_seen;

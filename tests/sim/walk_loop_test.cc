@@ -123,7 +123,12 @@ TEST(WalkSessionTest, TicksAllocateNothingOnceWalking) {
   while (!session.done()) session.Tick();
   const long allocations = HeapCounter::Stop();
   EXPECT_EQ(allocations, 0);
-  EXPECT_FALSE(session.Finish().fell);
+  const WalkSummary summary = session.Finish();
+  EXPECT_FALSE(summary.fell);
+  // The controller's and the physics' wall times are disjoint parts of the loop's.
+  EXPECT_GT(summary.physics_share, 0.0);
+  EXPECT_GT(summary.controller_share, 0.0);
+  EXPECT_LE(summary.controller_share + summary.physics_share, 1.0);
   std::filesystem::remove_all(dir);
 }
 
