@@ -1,7 +1,7 @@
 #pragma once
-// The closed loop, one control tick at a time, over any backend that implements
-// control::RobotInterface: Read() -> the parts before the step -> controller Step() -> Write()
-// -> the parts after the tick. The loop knows nothing of MuJoCo, schedules, falls or logs: those
+// The closed loop, one control tick at a time, over a WalkBackend (control::RobotInterface plus
+// the base's state for the judge and the log): Read() -> the parts before the step -> controller
+// Step() -> Write() -> the parts after the tick. The loop knows nothing of MuJoCo, schedules, falls or logs: those
 // are LoopParts (command_schedule.h, measurement_fault.h, walk_judge.h, walk_log.h, ...), called
 // in the order they were added. A hardware backend (Read() waits for the robot's next sample,
 // Write() sends the torques) runs in the same loop.
@@ -33,7 +33,8 @@ class WalkBackend : public control::RobotInterface {
 };
 
 // One tick as it goes through the loop. Parts before the step may set the command, add a push
-// or replace the measurement the controller gets; parts after it read everything.
+// or replace the measurement the controller gets; parts after it read everything (and may act
+// on the controller: the judge's damping mode after a fall).
 struct TickContext {
   long index = 0;     // ticks since the start, 0-based
   double t_s = 0.0;   // the time of the measurement read this tick
