@@ -1,183 +1,139 @@
 #include "ik/qp_ik.h"
 
-#include <cmath>
-#include <limits>
-
 #include "common/error.h"
+#include "ik/com_task.h"
+#include "ik/damping_task.h"
+#include "ik/frame_contact_constraint.h"
+#include "ik/frame_orientation_task.h"
+#include "ik/frame_position_task.h"
+#include "ik/ik_solver.h"
+#include "ik/joint_limit_constraint.h"
+#include "ik/passive_joint_constraint.h"
+#include "ik/posture_task.h"
 
 namespace lipwalk::ik {
 namespace {
 
 using robot::Side;
 
-constexpr int kMaxTaskRows = 12;  // CoM 3 + torso 3 + swing position 3 + swing orientation 3
-constexpr double kInfinity = std::numeric_limits<double>::infinity();
+qp::QpOptions QpOptionsOf(const IkSettings& settings) {
+  qp::QpOptions options;
+  options.max_iterations = settings.max_qp_iterations;
+  return options;
+}
 
 }  // namespace
 
-QpInverseKinematics::Workspace::Workspace(int nv, int n_eq)
-    : solver(nv, n_eq, 0) {
-  problem.Resize(nv, n_eq, 0);
-}
+// The pieces are shared by the two sets where they are the same; the CoM task is not (the
+// horizontal weight differs). The order of registration is the order of the QP's rows.
+struct QpInverseKinematics::WalkingSets {
+  WalkingSets(const robot::RobotModel& model, const IkSettings& settings)
+      : model(&model),
+        com_walking(settings.com_horizontal.weight, settings.com_horizontal.gain_per_s),
+        com_standing(settings.com_horizontal_standing.weight,
+                     settings.com_horizontal_standing.gain_per_s),
+        torso(model.torso_site(), settings.torso_orientation.weight,
+              settings.torso_orientation.gain_per_s),
+        swing_position(model.sole_site(Side::kRight), settings.swing_position.weight,
+                       settings.swing_position.gain_per_s),
+        swing_orientation(model.sole_site(Side::kRight), settings.swing_orientation.weight,
+                          settings.swing_orientation.gain_per_s),
+        damping(model, settings.damping),
+        posture(model, settings.posture.weight, settings.posture.gain_per_s),
+        stance_contact(model.sole_site(Side::kLeft)),
+        other_contact(model.sole_site(Side::kRight)),
+        passive_ankle({model.leg(Side::kLeft, robot::kAnklePitch),
+                       model.leg(Side::kLeft, robot::kAnkleRoll)}),
+        limits(model, settings.dt_s),
+        single_support(model.nv(), QpOptionsOf(settings)),
+        double_support(model.nv(), QpOptionsOf(settings)) {
+    for (ComPositionTask* com : {&com_walking, &com_standing}) {
+      com->set_weight(2, settings.com_height.weight);
+      com->set_gain(2, settings.com_height.gain_per_s);
+    }
+    posture.set_arm_weight(settings.arm_posture.weight, settings.arm_posture.gain_per_s);
+
+    for (Task* task : std::initializer_list<Task*>{&com_walking, &torso, &swing_position,
+                                                   &swing_orientation, &damping, &posture}) {
+      single_support.AddTask(task);
+    }
+    single_support.AddConstraint(&stance_contact);
+    single_support.AddConstraint(&passive_ankle);
+    single_support.AddConstraint(&limits);
+    single_support.Finalize();
+
+    for (Task* task : std::initializer_list<Task*>{&com_standing, &torso, &damping, &posture}) {
+      double_support.AddTask(task);
+    }
+    double_support.AddConstraint(&stance_contact);
+    double_support.AddConstraint(&other_contact);
+    double_support.AddConstraint(&limits);
+    double_support.Finalize();
+  }
+
+  // Frames and targets of the set for this tick.
+  IkSolver& Prepare(const IkTargets& targets) {
+    const Side stance = targets.stance;
+    const Side swing = robot::Other(stance);
+    torso.set_target(targets.torso_orientation_W, targets.torso_angular_velocity_W);
+    stance_contact.set_site(model->sole_site(stance));
+    if (targets.double_support) {
+      com_standing.set_target(targets.com_position_W, targets.com_velocity_W);
+      other_contact.set_site(model->sole_site(swing));
+      return double_support;
+    }
+    com_walking.set_target(targets.com_position_W, targets.com_velocity_W);
+    swing_position.set_site(model->sole_site(swing));
+    swing_position.set_target(targets.swing_position_W, targets.swing_velocity_W);
+    swing_orientation.set_site(model->sole_site(swing));
+    swing_orientation.set_target(targets.swing_orientation_W, Eigen::Vector3d::Zero());
+    // The stance ankle is unactuated: its velocity is what it is, not ours to choose.
+    passive_ankle.set_joint(0, model->leg(stance, robot::kAnklePitch));
+    passive_ankle.set_joint(1, model->leg(stance, robot::kAnkleRoll));
+    return single_support;
+  }
+
+  const robot::RobotModel* model;
+  ComPositionTask com_walking;
+  ComPositionTask com_standing;
+  FrameOrientationTask torso;
+  FramePositionTask swing_position;
+  FrameOrientationTask swing_orientation;
+  DampingTask damping;
+  JointPostureTask posture;
+  FrameContactConstraint stance_contact;
+  FrameContactConstraint other_contact;
+  PassiveJointConstraint passive_ankle;
+  JointLimitConstraint limits;
+  IkSolver single_support;
+  IkSolver double_support;
+};
 
 QpInverseKinematics::QpInverseKinematics(const robot::RobotModel& model,
                                          const IkSettings& settings)
-    : model_(&model),
-      settings_(settings),
-      nv_(model.nv()),
-      nominal_qpos_(Eigen::Map<const Eigen::VectorXd>(
-          model.mj().key_qpos + model.stand_key() * model.nq(), model.nq())),
-      task_rows_(kMaxTaskRows, model.nv()),
-      task_targets_(kMaxTaskRows),
-      single_support_(model.nv(), 8),
-      double_support_(model.nv(), 12) {
+    : settings_(settings), nominal_qpos_(StandQpos(model)) {
   if (!(settings.dt_s > 0.0)) throw InputError("ik: dt_s must be positive");
-  qp::QpOptions options;
-  options.max_iterations = settings.max_qp_iterations;
-  single_support_.solver.set_options(options);
-  double_support_.solver.set_options(options);
-  result_.qvel_desired = Eigen::VectorXd::Zero(nv_);
-  is_arm_actuator_.fill(false);
-  for (Side side : {Side::kLeft, Side::kRight}) {
-    for (int j = 0; j < robot::kArmJointCount; ++j) {
-      is_arm_actuator_[model.arm(side, static_cast<robot::ArmJoint>(j)).actuator_id] = true;
-    }
-  }
+  sets_ = std::make_unique<WalkingSets>(model, settings);
+  result_.qvel_desired = Eigen::VectorXd::Zero(model.nv());
 }
 
-void QpInverseKinematics::AddWeightedRows(
-    const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>& jacobian,
-                                          const Eigen::Vector3d& target, double weight) {
-  if (!(weight > 0.0)) return;
-  const double scale = std::sqrt(weight);
-  for (int row = 0; row < 3; ++row) {
-    task_rows_.row(task_row_count_) = scale * jacobian.row(row);
-    task_targets_(task_row_count_) = scale * target(row);
-    ++task_row_count_;
-  }
-}
+QpInverseKinematics::~QpInverseKinematics() = default;
+QpInverseKinematics::QpInverseKinematics(QpInverseKinematics&&) noexcept = default;
+QpInverseKinematics& QpInverseKinematics::operator=(QpInverseKinematics&&) noexcept = default;
 
-void QpInverseKinematics::FillBounds(qp::DenseQpProblem& problem,
-                                     const Eigen::Ref<const Eigen::VectorXd>& qpos_reference,
-                                     int passive_a, int passive_b) const {
-  problem.lower.setConstant(-kInfinity);  // floating base: unbounded
-  problem.upper.setConstant(kInfinity);
-  const double dt = settings_.dt_s;
-  for (int a = 0; a < model_->nu(); ++a) {
-    const robot::JointIndex& joint = model_->actuated(a);
-    const int dof = joint.dof_address;
-    if (dof == passive_a || dof == passive_b) continue;  // pinned by an equality instead
-    const double q = qpos_reference(joint.qpos_address);
-    double lower = std::max(-joint.velocity_limit_radps, (joint.position_min_rad - q) / dt);
-    double upper = std::min(joint.velocity_limit_radps, (joint.position_max_rad - q) / dt);
-    // A reference already outside its range may only move back toward it, at most at the
-    // velocity limit: never an empty interval.
-    if (lower > upper) {
-      if (q < joint.position_min_rad) {
-        lower = upper = std::min(joint.velocity_limit_radps, (joint.position_min_rad - q) / dt);
-      } else {
-        lower = upper = std::max(-joint.velocity_limit_radps, (joint.position_max_rad - q) / dt);
-      }
-    }
-    problem.lower(dof) = lower;
-    problem.upper(dof) = upper;
-  }
+const qp::DenseQpProblem& QpInverseKinematics::last_problem(bool double_support) const {
+  return double_support ? sets_->double_support.problem() : sets_->single_support.problem();
 }
 
 const IkResult& QpInverseKinematics::Solve(robot::Kinematics& kinematics,
                                            const IkTargets& targets,
                                            const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
-  Workspace& ws = targets.double_support ? double_support_ : single_support_;
-  qp::DenseQpProblem& problem = ws.problem;
-  const Side stance = targets.stance;
-  const Side swing = robot::Other(stance);
-
-  // --- Tasks ---------------------------------------------------------------------------------
-  task_row_count_ = 0;
-  {
-    const robot::Jacobian3& com_jacobian = kinematics.com_jacobian_W();
-    const Eigen::Vector3d com_error_W = targets.com_position_W - kinematics.com_position_W();
-    const TaskWeight& horizontal =
-        targets.double_support ? settings_.com_horizontal_standing : settings_.com_horizontal;
-    const double weights[3] = {horizontal.weight, horizontal.weight, settings_.com_height.weight};
-    const double gains[3] = {horizontal.gain_per_s, horizontal.gain_per_s,
-                             settings_.com_height.gain_per_s};
-    for (int axis = 0; axis < 3; ++axis) {
-      if (!(weights[axis] > 0.0)) continue;
-      const double scale = std::sqrt(weights[axis]);
-      task_rows_.row(task_row_count_) = scale * com_jacobian.row(axis);
-      task_targets_(task_row_count_) =
-          scale * (targets.com_velocity_W(axis) + gains[axis] * com_error_W(axis));
-      ++task_row_count_;
-    }
-  }
-  {
-    const robot::Jacobian6& torso_jacobian = kinematics.site_jacobian_W(model_->torso_site());
-    const Eigen::Vector3d error = robot::QuaternionError(
-        kinematics.site_pose(model_->torso_site()).orientation_W(), targets.torso_orientation_W);
-    AddWeightedRows(torso_jacobian.bottomRows<3>(),
-                    targets.torso_angular_velocity_W -
-                        settings_.torso_orientation.gain_per_s * error,
-                    settings_.torso_orientation.weight);
-  }
-  if (!targets.double_support) {
-    const int swing_site = model_->sole_site(swing);
-    const robot::FramePose swing_pose = kinematics.site_pose(swing_site);
-    const robot::Jacobian6& swing_jacobian = kinematics.site_jacobian_W(swing_site);
-    AddWeightedRows(swing_jacobian.topRows<3>(),
-                    targets.swing_velocity_W + settings_.swing_position.gain_per_s *
-                                                   (targets.swing_position_W -
-                                                    swing_pose.position_W),
-                    settings_.swing_position.weight);
-    AddWeightedRows(swing_jacobian.bottomRows<3>(),
-                    -settings_.swing_orientation.gain_per_s *
-                        robot::QuaternionError(swing_pose.orientation_W(),
-                                               targets.swing_orientation_W),
-                    settings_.swing_orientation.weight);
-  }
-  const auto rows = task_rows_.topRows(task_row_count_);
-  problem.hessian.noalias() = rows.transpose() * rows;
-  // Product first, sign after: negating the product expression would evaluate it into a heap
-  // temporary.
-  problem.gradient.noalias() = rows.transpose() * task_targets_.head(task_row_count_);
-  problem.gradient *= -1.0;
-
-  // Posture and damping act on single coordinates: add them on the diagonal.
-  problem.hessian.diagonal().array() += settings_.damping;
-  const Eigen::VectorXd& qpos = kinematics.qpos();
-  for (int a = 0; a < model_->nu(); ++a) {
-    const robot::JointIndex& joint = model_->actuated(a);
-    const TaskWeight& posture = is_arm_actuator_[a] ? settings_.arm_posture : settings_.posture;
-    const double target_velocity =
-        posture.gain_per_s * (nominal_qpos_(joint.qpos_address) - qpos(joint.qpos_address));
-    problem.hessian(joint.dof_address, joint.dof_address) += posture.weight;
-    problem.gradient(joint.dof_address) -= posture.weight * target_velocity;
-  }
-
-  // --- Constraints ---------------------------------------------------------------------------
-  int passive_a = -1;
-  int passive_b = -1;
-  problem.eq_rhs.setZero();
-  problem.eq_matrix.topRows<6>() = kinematics.site_jacobian_W(model_->sole_site(stance));
-  if (targets.double_support) {
-    problem.eq_matrix.middleRows<6>(6) = kinematics.site_jacobian_W(model_->sole_site(swing));
-  } else {
-    // The stance ankle is unactuated: its velocity is what it is, not ours to choose.
-    passive_a = model_->leg(stance, robot::kAnklePitch).dof_address;
-    passive_b = model_->leg(stance, robot::kAnkleRoll).dof_address;
-    problem.eq_matrix.middleRows<2>(6).setZero();
-    problem.eq_matrix(6, passive_a) = 1.0;
-    problem.eq_matrix(7, passive_b) = 1.0;
-    problem.eq_rhs(6) = kinematics.qvel()(passive_a);
-    problem.eq_rhs(7) = kinematics.qvel()(passive_b);
-  }
-  FillBounds(problem, qpos_reference, passive_a, passive_b);
-
-  const qp::QpResult qp_result = ws.solver.Solve(problem);
+  IkSolver& solver = sets_->Prepare(targets);
+  const qp::QpResult qp_result = solver.Solve(kinematics, qpos_reference);
   result_.status = qp_result.status;
   result_.qp_iterations = qp_result.iterations;
   if (qp_result.status == qp::QpStatus::kSolved) {
-    result_.qvel_desired = ws.solver.solution();
+    result_.qvel_desired = solver.solution();
   } else {
     result_.qvel_desired = kinematics.qvel();
   }

@@ -11,9 +11,10 @@
 // paper's quaternion error). Tasks: CoM position (height and horizontal weighted apart), torso
 // orientation, swing-foot position and orientation. The caller integrates q_d = q_ref + dt qdot_d.
 //
-// Everything is preallocated at construction: Solve() does not allocate.
+// The tasks and constraints are the generic pieces of ik/task.h and ik/constraint.h, stacked by
+// ik/ik_solver.h. Everything is preallocated at construction: Solve() does not allocate.
 
-#include <array>
+#include <memory>
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -62,9 +63,24 @@ struct IkResult {
   Eigen::VectorXd qvel_desired;  // nv; on a failed solve: the measured velocity (a safe hold)
 };
 
+// The walking IK: the standard task and constraint sets of the paper, built from the generic
+// pieces and solved by two IkSolvers (one per support mode, each warm started from its own
+// previous solve, the stance side switching inside single support):
+//
+//   single support: tasks CoM (com_horizontal / com_height), torso orientation, swing-sole
+//                   position and orientation, damping, posture; constraints stance-sole contact,
+//                   passive stance ankle (pitch, roll), joint limits.
+//   double support: tasks CoM (com_horizontal_standing / com_height), torso orientation,
+//                   damping, posture; constraints contact of both soles, joint limits.
+//
+// Solve() sets the pieces' frames and targets from IkTargets. A controller that wants other
+// sets uses IkSolver and the tasks directly (see tests/ik/ik_solver_test.cc).
 class QpInverseKinematics {
  public:
   QpInverseKinematics(const robot::RobotModel& model, const IkSettings& settings);
+  ~QpInverseKinematics();
+  QpInverseKinematics(QpInverseKinematics&&) noexcept;
+  QpInverseKinematics& operator=(QpInverseKinematics&&) noexcept;
 
   // `kinematics` must have been updated with the measured state. `qpos_reference` is the
   // configuration that q_d is integrated from (the measured q, or the previous reference): the
@@ -74,36 +90,16 @@ class QpInverseKinematics {
 
   const IkSettings& settings() const { return settings_; }
   // The QP of the last Solve(), for benchmarks and tests that re-solve it.
-  const qp::DenseQpProblem& last_problem(bool double_support) const {
-    return double_support ? double_support_.problem : single_support_.problem;
-  }
+  const qp::DenseQpProblem& last_problem(bool double_support) const;
   const Eigen::VectorXd& nominal_qpos() const { return nominal_qpos_; }
 
  private:
-  struct Workspace {
-    Workspace(int nv, int n_eq);
-    qp::DenseQpProblem problem;
-    qp::DenseQpSolver solver;
-  };
-  // Row-major like MuJoCo's Jacobians: a column-major Ref would copy them into a temporary.
-  void AddWeightedRows(
-      const Eigen::Ref<const Eigen::Matrix<double, 3, Eigen::Dynamic, Eigen::RowMajor>>& jacobian,
-                       const Eigen::Vector3d& target, double weight);
-  void FillBounds(qp::DenseQpProblem& problem,
-                  const Eigen::Ref<const Eigen::VectorXd>& qpos_reference, int passive_a,
-                  int passive_b) const;
+  struct WalkingSets;  // the tasks, constraints and the two solvers (ik/qp_ik.cc)
 
-  const robot::RobotModel* model_;
   IkSettings settings_;
-  int nv_;
   Eigen::VectorXd nominal_qpos_;
-  // Task rows stacked with sqrt(weight) scaling: H = A'A + diag, g = -A'b - ...
-  Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> task_rows_;
-  Eigen::VectorXd task_targets_;
-  int task_row_count_ = 0;
-  std::array<bool, 32> is_arm_actuator_{};
-  Workspace single_support_;  // 6 stance-foot rows + 2 passive-ankle rows
-  Workspace double_support_;  // 12 rows: both feet
+  // Behind a pointer so that the solvers' pointers into it survive a move of the facade.
+  std::unique_ptr<WalkingSets> sets_;
   IkResult result_;
 };
 

@@ -1,0 +1,33 @@
+#include "ik/frame_contact_constraint.h"
+
+#include "ik/task.h"
+
+namespace lipwalk::ik {
+
+FrameContactConstraint::FrameContactConstraint(int site_id)
+    : Constraint("frame_contact", 6, 0, false), site_id_(site_id) {}
+
+void FrameContactConstraint::ComputeEqualities(robot::Kinematics& kinematics,
+                                               Eigen::Ref<Eigen::MatrixXd> matrix,
+                                               Eigen::Ref<Eigen::VectorXd> rhs) {
+  // The QP's A_eq is column-major and MuJoCo's Jacobian row-major: one transposing copy.
+  matrix = kinematics.site_jacobian_W(site_id_);
+  rhs.setZero();
+}
+
+void FrameContactConstraint::Value(const robot::Kinematics& kinematics,
+                                   Eigen::Ref<Eigen::VectorXd> value) const {
+  const robot::FramePose pose = kinematics.site_pose(site_id_);
+  const Eigen::Matrix<double, 3, 3, Eigen::RowMajor> rotation_W = pose.rotation_W;
+  value.head<3>() = pose.position_W;
+  value.tail<9>() = Eigen::Map<const Eigen::Matrix<double, 9, 1>>(rotation_W.data());
+}
+
+void FrameContactConstraint::ValueDifference(const Eigen::Ref<const Eigen::VectorXd>& to,
+                                             const Eigen::Ref<const Eigen::VectorXd>& from,
+                                             Eigen::Ref<Eigen::VectorXd> difference) const {
+  difference.head<3>() = to.head<3>() - from.head<3>();
+  difference.tail<3>() = RotationChange_W(to.tail<9>(), from.tail<9>());
+}
+
+}  // namespace lipwalk::ik

@@ -1,0 +1,26 @@
+#include "ik/passive_joint_constraint.h"
+
+namespace lipwalk::ik {
+
+PassiveJointConstraint::PassiveJointConstraint(const std::vector<robot::JointIndex>& joints)
+    : Constraint("passive_joints", static_cast<int>(joints.size()), 0, false), joints_(joints) {}
+
+void PassiveJointConstraint::ComputeEqualities(robot::Kinematics& kinematics,
+                                               Eigen::Ref<Eigen::MatrixXd> matrix,
+                                               Eigen::Ref<Eigen::VectorXd> rhs) {
+  matrix.setZero();
+  for (int row = 0; row < equality_rows(); ++row) {
+    const int dof = joints_[row].dof_address;
+    matrix(row, dof) = 1.0;
+    rhs(row) = kinematics.qvel()(dof);
+  }
+}
+
+void PassiveJointConstraint::Value(const robot::Kinematics& kinematics,
+                                   Eigen::Ref<Eigen::VectorXd> value) const {
+  for (int row = 0; row < equality_rows(); ++row) {
+    value(row) = kinematics.qpos()(joints_[row].qpos_address);
+  }
+}
+
+}  // namespace lipwalk::ik
