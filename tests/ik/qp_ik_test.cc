@@ -22,6 +22,10 @@
 
 #include <Eigen/Geometry>
 
+#include "ik/com_task.h"
+#include "ik/frame_position_task.h"
+#include "ik/ik_solver.h"
+#include "ik/term_registry.h"
 #include "qp/dense_qp.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
@@ -506,6 +510,49 @@ TEST(QpIkAllocationTest, SolveDoesNotAllocateAfterTheFirstCall) {
   }
   EXPECT_EQ(mapped_allocations, 0) << "with a Map as the reference configuration";
   EXPECT_TRUE(std::isfinite(sink));
+}
+
+// The generic solver with one of every task and constraint type (the loop closure included):
+// after Finalize() and a first solve, neither solves nor target changes touch the heap.
+TEST(QpIkAllocationTest, GenericSolverWithEveryTermTypeDoesNotAllocate) {
+  const RobotModel& model = Model();
+  IkTermCatalog catalog = EveryTaskAndConstraintType(model, kDt);
+  IkSolver solver(model.nv());
+  ComPositionTask* com = nullptr;
+  FramePositionTask* sole = nullptr;
+  for (const auto& task : catalog.tasks) {
+    solver.AddTask(task.get());
+    if (auto* c = dynamic_cast<ComPositionTask*>(task.get())) com = c;
+    if (auto* p = dynamic_cast<FramePositionTask*>(task.get())) sole = p;
+  }
+  ASSERT_NE(com, nullptr);
+  ASSERT_NE(sole, nullptr);
+  for (const auto& constraint : catalog.constraints) solver.AddConstraint(constraint.get());
+  solver.Finalize();
+  Kinematics kinematics(model);
+  Eigen::VectorXd qpos = StandQpos();
+  Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.nv());
+  kinematics.Update(qpos, qvel);
+  const Eigen::Vector3d com0 = kinematics.com_position_W();
+  const Eigen::Vector3d sole0 = kinematics.site_pose(sole->site()).position_W;
+  solver.Solve(kinematics, qpos);  // the first call
+  long allocations = 0;
+  int solved = 0;
+  for (int tick = 0; tick < 100; ++tick) {
+    kinematics.Update(qpos, qvel);
+    const long start = HeapAllocations();
+    com->set_target(com0 + Eigen::Vector3d(0.0, 0.0, -1e-4 * tick), Eigen::Vector3d::Zero());
+    sole->set_target(sole0 + Eigen::Vector3d(1e-3 * tick, 0.0, 0.0), Eigen::Vector3d::Zero());
+    const qp::QpResult result = solver.Solve(kinematics, qpos);
+    allocations += HeapAllocations() - start;
+    if (result.status == qp::QpStatus::kSolved) {
+      ++solved;
+      qvel = solver.solution();
+    }
+    mj_integratePos(&model.mj(), qpos.data(), qvel.data(), kDt);
+  }
+  EXPECT_EQ(allocations, 0);
+  EXPECT_GT(solved, 90);
 }
 
 // The returned qdot_d is the optimum of the QP that was built: it satisfies the KKT conditions
