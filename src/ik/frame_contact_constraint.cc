@@ -4,14 +4,18 @@
 
 namespace lipwalk::ik {
 
-FrameContactConstraint::FrameContactConstraint(int site_id)
-    : Constraint("frame_contact", 6, 0, false), site_id_(site_id) {}
+FrameContactConstraint::FrameContactConstraint(const robot::RobotModel& model, int site_id)
+    : Constraint("frame_contact", 6, 0, false), site_id_(site_id), jacobian_(6, model.nv()) {}
 
 void FrameContactConstraint::ComputeEqualities(robot::Kinematics& kinematics,
                                                Eigen::Ref<Eigen::MatrixXd> matrix,
                                                Eigen::Ref<Eigen::VectorXd> rhs) {
-  // The QP's A_eq is column-major and MuJoCo's Jacobian row-major: one transposing copy.
-  matrix = kinematics.site_jacobian_W(site_id_);
+  // The QP's A_eq is column-major and MuJoCo's Jacobian row-major: one transposing copy, with
+  // the row count known at compile time (unrolled).
+  const int nv = kinematics.model().nv();
+  mj_jacSite(&kinematics.model().mj(), &kinematics.data(), jacobian_.data(),
+             jacobian_.data() + 3 * nv, site_id_);
+  matrix.topRows<6>() = jacobian_;
   rhs.setZero();
 }
 

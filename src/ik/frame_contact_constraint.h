@@ -4,12 +4,14 @@
 // The site is settable, so one constraint can follow whichever foot stands.
 
 #include "ik/constraint.h"
+#include "ik/task.h"
+#include "robot/robot_model.h"
 
 namespace lipwalk::ik {
 
 class FrameContactConstraint final : public Constraint {
  public:
-  explicit FrameContactConstraint(int site_id);
+  FrameContactConstraint(const robot::RobotModel& model, int site_id);
 
   void set_site(int site_id) { site_id_ = site_id; }
   int site() const { return site_id_; }
@@ -25,6 +27,7 @@ class FrameContactConstraint final : public Constraint {
 
  private:
   int site_id_;
+  RowMajorMatrix jacobian_;  // 6 x nv: MuJoCo's linear then angular rows, written in place
 };
 
 }  // namespace lipwalk::ik

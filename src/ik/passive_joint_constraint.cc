@@ -8,9 +8,11 @@ PassiveJointConstraint::PassiveJointConstraint(const std::vector<robot::JointInd
 void PassiveJointConstraint::ComputeEqualities(robot::Kinematics& kinematics,
                                                Eigen::Ref<Eigen::MatrixXd> matrix,
                                                Eigen::Ref<Eigen::VectorXd> rhs) {
-  matrix.setZero();
   for (int row = 0; row < equality_rows(); ++row) {
     const int dof = joints_[row].dof_address;
+    // Row by row: a whole-block setZero() on the strided column-major rows costs a loop per
+    // column.
+    matrix.row(row).setZero();
     matrix(row, dof) = 1.0;
     rhs(row) = kinematics.qvel()(dof);
   }

@@ -41,7 +41,7 @@ IkTermCatalog EveryTaskAndConstraintType(const robot::RobotModel& model, double 
   catalog.tasks.push_back(std::make_unique<DampingTask>(model, 1e-3));
 
   catalog.constraints.push_back(
-      std::make_unique<FrameContactConstraint>(model.sole_site(Side::kLeft)));
+      std::make_unique<FrameContactConstraint>(model, model.sole_site(Side::kLeft)));
   catalog.constraints.push_back(std::make_unique<PassiveJointConstraint>(
       std::vector<robot::JointIndex>{model.leg(Side::kLeft, robot::kAnklePitch),
                                      model.leg(Side::kLeft, robot::kAnkleRoll)}));

@@ -159,8 +159,8 @@ struct DirectWalkingIk {
                           s.swing_orientation.gain_per_s),
         damping(Model(), s.damping),
         posture(Model(), s.posture.weight, s.posture.gain_per_s),
-        stance_contact(Model().sole_site(Side::kLeft)),
-        swing_contact(Model().sole_site(Side::kRight)),
+        stance_contact(Model(), Model().sole_site(Side::kLeft)),
+        swing_contact(Model(), Model().sole_site(Side::kRight)),
         passive_ankle({Model().leg(Side::kLeft, robot::kAnklePitch),
                        Model().leg(Side::kLeft, robot::kAnkleRoll)}),
         limits(Model(), s.dt_s) {
