@@ -9,6 +9,11 @@
 //   QpCold/...     DenseQpSolver::Solve of the IK's last_problem() at each configuration, cold.
 //   QpWarm/...     the same problems, each re-solved warm from its own previous solve (the
 //                  active set unchanged: the controller's steady state, best case).
+//   IkBuild/...    Kinematics::Update + building the QP alone (IkSolver::Build of the facade's
+//                  sets, rebuilt here from the same pieces): the cost of the task and
+//                  constraint stacking.
+//   EveryTermTick  Kinematics::Update + IkSolver::Solve with one of every task and constraint
+//                  type (ik/term_registry.h: the loop closure included), same configurations.
 //
 // Run: build-ik/bench/ik_bench --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 // (repetitions are also set per benchmark) and read the *_median rows.
@@ -23,7 +28,17 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "ik/com_task.h"
+#include "ik/damping_task.h"
+#include "ik/frame_contact_constraint.h"
+#include "ik/frame_orientation_task.h"
+#include "ik/frame_position_task.h"
+#include "ik/ik_solver.h"
+#include "ik/joint_limit_constraint.h"
+#include "ik/passive_joint_constraint.h"
+#include "ik/posture_task.h"
 #include "ik/qp_ik.h"
+#include "ik/term_registry.h"
 #include "qp/dense_qp.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
@@ -153,6 +168,88 @@ void QpCold(benchmark::State& state) { QpSolve(state, qp::QpStart::kCold); }
 void QpWarm(benchmark::State& state) { QpSolve(state, qp::QpStart::kWarm); }
 BENCHMARK(QpCold)->Apply(PerSupportMode);
 BENCHMARK(QpWarm)->Apply(PerSupportMode);
+
+void IkBuild(benchmark::State& state) {
+  const robot::RobotModel& model = Model();
+  const bool double_support = state.range(0) != 0;
+  const std::vector<Tick> ticks = WalkingLikeTicks(double_support);
+  const IkSettings s;
+  robot::Kinematics kinematics(model);
+  // The facade's sets (ik/qp_ik.cc), without its IkTargets plumbing.
+  ComPositionTask com(double_support ? s.com_horizontal_standing.weight : s.com_horizontal.weight,
+                      double_support ? s.com_horizontal_standing.gain_per_s
+                                     : s.com_horizontal.gain_per_s);
+  com.set_weight(2, s.com_height.weight);
+  com.set_gain(2, s.com_height.gain_per_s);
+  FrameOrientationTask torso(model.torso_site(), s.torso_orientation.weight,
+                             s.torso_orientation.gain_per_s);
+  FramePositionTask swing_position(model.sole_site(Side::kRight), s.swing_position.weight,
+                                   s.swing_position.gain_per_s);
+  FrameOrientationTask swing_orientation(model.sole_site(Side::kRight),
+                                         s.swing_orientation.weight,
+                                         s.swing_orientation.gain_per_s);
+  DampingTask damping(model, s.damping);
+  JointPostureTask posture(model, s.posture.weight, s.posture.gain_per_s);
+  posture.set_arm_weight(s.arm_posture.weight, s.arm_posture.gain_per_s);
+  FrameContactConstraint stance(model, model.sole_site(Side::kLeft));
+  FrameContactConstraint other(model, model.sole_site(Side::kRight));
+  PassiveJointConstraint ankle({model.leg(Side::kLeft, robot::kAnklePitch),
+                                model.leg(Side::kLeft, robot::kAnkleRoll)});
+  JointLimitConstraint limits(model, s.dt_s);
+  IkSolver solver(model.nv());
+  solver.AddTask(&com);
+  solver.AddTask(&torso);
+  if (!double_support) {
+    solver.AddTask(&swing_position);
+    solver.AddTask(&swing_orientation);
+  }
+  solver.AddTask(&damping);
+  solver.AddTask(&posture);
+  solver.AddConstraint(&stance);
+  solver.AddConstraint(double_support ? static_cast<Constraint*>(&other)
+                                      : static_cast<Constraint*>(&ankle));
+  solver.AddConstraint(&limits);
+  solver.Finalize();
+  std::size_t k = 0;
+  for (auto _ : state) {
+    const Tick& tick = ticks[k];
+    kinematics.Update(tick.qpos, tick.qvel);
+    com.set_target(tick.targets.com_position_W, tick.targets.com_velocity_W);
+    torso.set_target(tick.targets.torso_orientation_W, tick.targets.torso_angular_velocity_W);
+    swing_position.set_target(tick.targets.swing_position_W, tick.targets.swing_velocity_W);
+    swing_orientation.set_target(tick.targets.swing_orientation_W, Eigen::Vector3d::Zero());
+    solver.Build(kinematics, tick.qpos);
+    benchmark::DoNotOptimize(solver.problem().gradient.data());
+    k = (k + 1) % ticks.size();
+  }
+}
+BENCHMARK(IkBuild)->Apply(PerSupportMode);
+
+void EveryTermTick(benchmark::State& state) {
+  const robot::RobotModel& model = Model();
+  const std::vector<Tick> ticks = WalkingLikeTicks(false);
+  robot::Kinematics kinematics(model);
+  IkTermCatalog catalog = EveryTaskAndConstraintType(model, IkSettings().dt_s);
+  IkSolver solver(model.nv());
+  for (const auto& task : catalog.tasks) solver.AddTask(task.get());
+  for (const auto& constraint : catalog.constraints) solver.AddConstraint(constraint.get());
+  solver.Finalize();
+  std::size_t k = 0;
+  long failures = 0;
+  for (auto _ : state) {
+    const Tick& tick = ticks[k];
+    kinematics.Update(tick.qpos, tick.qvel);
+    const qp::QpResult result = solver.Solve(kinematics, tick.qpos);
+    benchmark::DoNotOptimize(solver.solution().data());
+    failures += result.status != qp::QpStatus::kSolved;
+    k = (k + 1) % ticks.size();
+  }
+  state.counters["failures"] = static_cast<double>(failures);
+}
+BENCHMARK(EveryTermTick)
+    ->Unit(benchmark::kMicrosecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace lipwalk::ik
