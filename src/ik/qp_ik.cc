@@ -1,5 +1,7 @@
 #include "ik/qp_ik.h"
 
+#include <initializer_list>
+
 #include "common/error.h"
 #include "ik/com_task.h"
 #include "ik/damping_task.h"
