@@ -15,6 +15,7 @@ Kinematics::Kinematics(const RobotModel& model)
       site_linear_(3, model.nv()),
       site_angular_(3, model.nv()),
       site_jacobian_(6, model.nv()),
+      generalized_force_(Eigen::VectorXd::Zero(model.nv())),
       root_body_(model.torso_body()) {
   data_.ResetToStand(model);
   qpos_ = Eigen::Map<const Eigen::VectorXd>(data_.mj().qpos, model.nq());
@@ -74,6 +75,17 @@ Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& poin
       Eigen::Map<const Eigen::Vector3d>(d.subtree_angmom + 3 * root_body_);
   const double mass = model_->mj().body_subtreemass[root_body_];
   return about_com + mass * (com_position_W() - point_W).cross(com_velocity_W());
+}
+
+const Eigen::VectorXd& Kinematics::InverseDynamics(
+    const Eigen::Ref<const Eigen::VectorXd>& qacc) {
+  const mjModel& m = model_->mj();
+  mjData& d = data_.mj();
+  Eigen::Map<Eigen::VectorXd>(d.qacc, m.nv) = qacc;
+  // mj_rne needs cinert and cdof (mj_comPos) and cvel and cdof_dot (mj_comVel): Update() left
+  // them in d for this state.
+  mj_rne(&m, &d, 1, generalized_force_.data());
+  return generalized_force_;
 }
 
 Eigen::Vector3d QuaternionError(const Eigen::Quaterniond& current_W,

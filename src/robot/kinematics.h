@@ -45,6 +45,13 @@ class Kinematics {
   // estimate uses: unlike the CoM velocity, it does not jump when a heavy leg swings.
   Eigen::Vector3d angular_momentum_about_W(const Eigen::Vector3d& point_W) const;
 
+  // Inverse dynamics at the state of the last Update(): the generalized force
+  // M(q) qacc + c(q, qvel) (c: Coriolis, centrifugal and gravity; no passive, actuator or contact
+  // force), nv, in qvel's coordinates. It reuses the kinematics already computed by Update() (no
+  // second pass over the tree), so it is the same as MuJoCo's mj_rne on a separately updated
+  // mjData. The returned vector is overwritten by the next call.
+  const Eigen::VectorXd& InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& qacc);
+
   const RobotModel& model() const { return *model_; }
   const mjData& data() const { return data_.mj(); }
   const Eigen::VectorXd& qpos() const { return qpos_; }
@@ -59,6 +66,7 @@ class Kinematics {
   Jacobian3 site_linear_;
   Jacobian3 site_angular_;
   Jacobian6 site_jacobian_;
+  Eigen::VectorXd generalized_force_;  // InverseDynamics' result
   int root_body_;
 };
 

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 
 #include "robot/robot_model.h"
@@ -213,6 +214,66 @@ TEST(KinematicsTest, AngularMomentumAboutAPointIsTheSumOverBodies) {
   }
 }
 
+// The oracle: MuJoCo's own inverse dynamics on a separate mjData brought to the same state by
+// mj_forward, and the equation of motion M(q) qacc + qfrc_bias(q, qvel) from that mjData's mass
+// matrix and bias force.
+TEST(KinematicsTest, InverseDynamicsMatchesMujocoAndTheEquationOfMotion) {
+  const RobotModel& model = Model();
+  const mjModel& m = model.mj();
+  Kinematics kinematics(model);
+  RobotData reference(model);
+  mjData& d = reference.mj();
+  std::mt19937_64 rng(31);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd mass_times_qacc(m.nv);
+  Eigen::VectorXd rne(m.nv);
+  for (const State& state : TestStates(8, 4321)) {
+    Eigen::VectorXd qacc(m.nv);
+    for (int i = 0; i < m.nv; ++i) qacc[i] = 20.0 * unit(rng);
+    kinematics.Update(state.qpos, state.qvel);
+    const Eigen::VectorXd computed = kinematics.InverseDynamics(qacc);
+
+    Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = state.qpos;
+    Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = state.qvel;
+    mj_forward(&m, &d);
+    Eigen::Map<Eigen::VectorXd>(d.qacc, m.nv) = qacc;
+    mj_rne(&m, &d, 1, rne.data());
+    mj_mulM(&m, &d, mass_times_qacc.data(), qacc.data());
+    const Eigen::VectorXd equation_of_motion =
+        mass_times_qacc + Eigen::Map<const Eigen::VectorXd>(d.qfrc_bias, m.nv);
+
+    const double scale = std::max(1.0, rne.cwiseAbs().maxCoeff());
+    EXPECT_LT((computed - rne).cwiseAbs().maxCoeff(), 1e-12 * scale);
+    EXPECT_LT((computed - equation_of_motion).cwiseAbs().maxCoeff(), 1e-10 * scale)
+        << "computed " << computed.transpose() << "\nM qacc + bias "
+        << equation_of_motion.transpose();
+    // Linear in qacc: the zero-acceleration force is the bias alone.
+    const Eigen::VectorXd bias = kinematics.InverseDynamics(Eigen::VectorXd::Zero(m.nv));
+    EXPECT_LT((bias - Eigen::Map<const Eigen::VectorXd>(d.qfrc_bias, m.nv)).cwiseAbs().maxCoeff(),
+              1e-10 * scale);
+  }
+}
+
+// The dynamics seen by a finite difference: M's column i is the change of the inverse dynamics
+// per unit qacc_i, and it must be symmetric positive definite.
+TEST(KinematicsTest, InverseDynamicsIsAffineInQaccWithASymmetricMassMatrix) {
+  const RobotModel& model = Model();
+  const int nv = model.nv();
+  Kinematics kinematics(model);
+  for (const State& state : TestStates(3, 555)) {
+    kinematics.Update(state.qpos, state.qvel);
+    const Eigen::VectorXd bias = kinematics.InverseDynamics(Eigen::VectorXd::Zero(nv));
+    Eigen::MatrixXd mass(nv, nv);
+    for (int i = 0; i < nv; ++i) {
+      mass.col(i) = kinematics.InverseDynamics(Eigen::VectorXd::Unit(nv, i)) - bias;
+    }
+    const double scale = mass.cwiseAbs().maxCoeff();
+    EXPECT_LT((mass - mass.transpose()).cwiseAbs().maxCoeff(), 1e-10 * scale);
+    const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (mass + mass.transpose()));
+    EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
 TEST(QuaternionErrorTest, IsZeroAtEqualOrientationsWhicheverSign) {
   std::mt19937_64 rng(3);
   std::normal_distribution<double> normal(0.0, 1.0);
@@ -362,6 +423,7 @@ TEST(KinematicsAllocationTest, UpdateAndQueriesDoNotAllocate) {
                             Eigen::Quaterniond::Identity())
                 .x();
     sink += YawOf(kinematics.site_pose(sites[2]).rotation_W);
+    sink += kinematics.InverseDynamics(state.qvel)(7);
   }
   kinematics.Update(mapped_qpos, states[0].qvel);
   const long after = HeapAllocations();
