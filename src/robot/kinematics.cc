@@ -1,5 +1,6 @@
 #include "robot/kinematics.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "common/error.h"
@@ -12,9 +13,8 @@ Kinematics::Kinematics(const RobotModel& model)
       qpos_(Eigen::VectorXd::Zero(model.nq())),
       qvel_(Eigen::VectorXd::Zero(model.nv())),
       com_jacobian_(3, model.nv()),
-      site_linear_(3, model.nv()),
-      site_angular_(3, model.nv()),
-      site_jacobian_(6, model.nv()),
+      site_jacobians_(model.mj().nsite, Jacobian6(6, model.nv())),
+      site_jacobian_valid_(model.mj().nsite, 0),
       generalized_force_(Eigen::VectorXd::Zero(model.nv())),
       root_body_(model.torso_body()) {
   data_.ResetToStand(model);
@@ -29,6 +29,8 @@ void Kinematics::Update(const Eigen::Ref<const Eigen::VectorXd>& qpos,
   qvel_ = qvel;
   Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = qvel;
+  com_jacobian_valid_ = false;
+  std::fill(site_jacobian_valid_.begin(), site_jacobian_valid_.end(), 0);
   mj_kinematics(&m, &d);
   mj_comPos(&m, &d);
   mj_comVel(&m, &d);
@@ -57,15 +59,23 @@ Eigen::Vector3d Kinematics::site_linear_velocity_W(int site_id) {
 }
 
 const Jacobian3& Kinematics::com_jacobian_W() {
-  mj_jacSubtreeCom(&model_->mj(), &data_.mj(), com_jacobian_.data(), root_body_);
+  if (!com_jacobian_valid_) {
+    mj_jacSubtreeCom(&model_->mj(), &data_.mj(), com_jacobian_.data(), root_body_);
+    com_jacobian_valid_ = true;
+  }
   return com_jacobian_;
 }
 
 const Jacobian6& Kinematics::site_jacobian_W(int site_id) {
-  mj_jacSite(&model_->mj(), &data_.mj(), site_linear_.data(), site_angular_.data(), site_id);
-  site_jacobian_.topRows<3>() = site_linear_;
-  site_jacobian_.bottomRows<3>() = site_angular_;
-  return site_jacobian_;
+  Jacobian6& jacobian = site_jacobians_[site_id];
+  if (!site_jacobian_valid_[site_id]) {
+    // Row-major 6 x nv: the linear rows are the first 3 nv numbers, the angular ones the next,
+    // exactly the two 3 x nv blocks mj_jacSite writes.
+    mj_jacSite(&model_->mj(), &data_.mj(), jacobian.data(), jacobian.data() + 3 * model_->nv(),
+               site_id);
+    site_jacobian_valid_[site_id] = 1;
+  }
+  return jacobian;
 }
 
 Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& point_W) const {
@@ -78,13 +88,17 @@ Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& poin
 }
 
 const Eigen::VectorXd& Kinematics::InverseDynamics(
-    const Eigen::Ref<const Eigen::VectorXd>& qacc) {
+    const Eigen::Ref<const Eigen::VectorXd>& qacc, Armature armature) {
   const mjModel& m = model_->mj();
   mjData& d = data_.mj();
   Eigen::Map<Eigen::VectorXd>(d.qacc, m.nv) = qacc;
   // mj_rne needs cinert and cdof (mj_comPos) and cvel and cdof_dot (mj_comVel): Update() left
   // them in d for this state.
   mj_rne(&m, &d, 1, generalized_force_.data());
+  if (armature == Armature::kWithArmature) {
+    generalized_force_ +=
+        Eigen::Map<const Eigen::VectorXd>(m.dof_armature, m.nv).cwiseProduct(qacc);
+  }
   return generalized_force_;
 }
 

@@ -10,6 +10,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "robot/robot_model.h"
 
@@ -37,9 +38,11 @@ class Kinematics {
   FramePose site_pose(int site_id) const;
   Eigen::Vector3d site_linear_velocity_W(int site_id);
 
-  // d(CoM)/d(qvel), 3 x nv.
+  // d(CoM)/d(qvel), 3 x nv. Computed on first use after Update() and kept: the reference stays
+  // valid, and repeated queries cost nothing, until the next Update().
   const Jacobian3& com_jacobian_W();
-  // Linear (rows 0-2) and angular (rows 3-5) Jacobian of a site, 6 x nv.
+  // Linear (rows 0-2) and angular (rows 3-5) Jacobian of a site, 6 x nv; cached per site like
+  // the CoM Jacobian.
   const Jacobian6& site_jacobian_W(int site_id);
   // Whole-body angular momentum about a point, in W (kg m^2/s). This is what the ALIP state
   // estimate uses: unlike the CoM velocity, it does not jump when a heavy leg swings.
@@ -48,9 +51,13 @@ class Kinematics {
   // Inverse dynamics at the state of the last Update(): the generalized force
   // M(q) qacc + c(q, qvel) (c: Coriolis, centrifugal and gravity; no passive, actuator or contact
   // force), nv, in qvel's coordinates. It reuses the kinematics already computed by Update() (no
-  // second pass over the tree), so it is the same as MuJoCo's mj_rne on a separately updated
-  // mjData. The returned vector is overwritten by the next call.
-  const Eigen::VectorXd& InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& qacc);
+  // second pass over the tree). kRigidBody is MuJoCo's mj_rne on a separately updated mjData
+  // (the links only); kWithArmature adds the joints' armature (reflected rotor inertia) times
+  // qacc, which MuJoCo's mass matrix qM includes: then it equals qM qacc + qfrc_bias.
+  // The returned vector is overwritten by the next call.
+  enum class Armature { kRigidBody, kWithArmature };
+  const Eigen::VectorXd& InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& qacc,
+                                         Armature armature = Armature::kRigidBody);
 
   const RobotModel& model() const { return *model_; }
   const mjData& data() const { return data_.mj(); }
@@ -63,9 +70,9 @@ class Kinematics {
   Eigen::VectorXd qpos_;
   Eigen::VectorXd qvel_;
   Jacobian3 com_jacobian_;
-  Jacobian3 site_linear_;
-  Jacobian3 site_angular_;
-  Jacobian6 site_jacobian_;
+  bool com_jacobian_valid_ = false;
+  std::vector<Jacobian6> site_jacobians_;   // one per site of the model
+  std::vector<char> site_jacobian_valid_;   // for the state of the last Update()
   Eigen::VectorXd generalized_force_;  // InverseDynamics' result
   int root_body_;
 };

@@ -216,7 +216,7 @@ TEST(KinematicsTest, AngularMomentumAboutAPointIsTheSumOverBodies) {
 
 // The oracle: MuJoCo's own inverse dynamics on a separate mjData brought to the same state by
 // mj_forward, and the equation of motion M(q) qacc + qfrc_bias(q, qvel) from that mjData's mass
-// matrix and bias force.
+// matrix (armature included) and bias force.
 TEST(KinematicsTest, InverseDynamicsMatchesMujocoAndTheEquationOfMotion) {
   const RobotModel& model = Model();
   const mjModel& m = model.mj();
@@ -232,6 +232,8 @@ TEST(KinematicsTest, InverseDynamicsMatchesMujocoAndTheEquationOfMotion) {
     for (int i = 0; i < m.nv; ++i) qacc[i] = 20.0 * unit(rng);
     kinematics.Update(state.qpos, state.qvel);
     const Eigen::VectorXd computed = kinematics.InverseDynamics(qacc);
+    const Eigen::VectorXd with_armature =
+        kinematics.InverseDynamics(qacc, Kinematics::Armature::kWithArmature);
 
     Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = state.qpos;
     Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = state.qvel;
@@ -244,9 +246,13 @@ TEST(KinematicsTest, InverseDynamicsMatchesMujocoAndTheEquationOfMotion) {
 
     const double scale = std::max(1.0, rne.cwiseAbs().maxCoeff());
     EXPECT_LT((computed - rne).cwiseAbs().maxCoeff(), 1e-12 * scale);
-    EXPECT_LT((computed - equation_of_motion).cwiseAbs().maxCoeff(), 1e-10 * scale)
-        << "computed " << computed.transpose() << "\nM qacc + bias "
+    EXPECT_LT((with_armature - equation_of_motion).cwiseAbs().maxCoeff(), 1e-10 * scale)
+        << "computed " << with_armature.transpose() << "\nM qacc + bias "
         << equation_of_motion.transpose();
+    // The rigid-body force lacks exactly the rotor inertia on the diagonal.
+    const Eigen::VectorXd armature_force =
+        Eigen::Map<const Eigen::VectorXd>(m.dof_armature, m.nv).cwiseProduct(qacc);
+    EXPECT_LT((with_armature - computed - armature_force).cwiseAbs().maxCoeff(), 1e-12 * scale);
     // Linear in qacc: the zero-acceleration force is the bias alone.
     const Eigen::VectorXd bias = kinematics.InverseDynamics(Eigen::VectorXd::Zero(m.nv));
     EXPECT_LT((bias - Eigen::Map<const Eigen::VectorXd>(d.qfrc_bias, m.nv)).cwiseAbs().maxCoeff(),
@@ -271,6 +277,25 @@ TEST(KinematicsTest, InverseDynamicsIsAffineInQaccWithASymmetricMassMatrix) {
     EXPECT_LT((mass - mass.transpose()).cwiseAbs().maxCoeff(), 1e-10 * scale);
     const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXd> eigen(0.5 * (mass + mass.transpose()));
     EXPECT_GT(eigen.eigenvalues().minCoeff(), 0.0);
+  }
+}
+
+// The cached Jacobians belong to the state of the last Update(): after a new one, each query
+// gives what a fresh Kinematics computes at that state, and every site keeps its own.
+TEST(KinematicsTest, CachedJacobiansFollowTheLastUpdate) {
+  const RobotModel& model = Model();
+  Kinematics kinematics(model);
+  const std::vector<int> sites = IkSites();
+  for (const State& state : TestStates(3, 808)) {
+    Kinematics fresh(model);
+    fresh.Update(state.qpos, state.qvel);
+    kinematics.Update(state.qpos, state.qvel);
+    const Jacobian6& first = kinematics.site_jacobian_W(sites[0]);
+    const Jacobian6& second = kinematics.site_jacobian_W(sites[1]);
+    EXPECT_EQ(first, fresh.site_jacobian_W(sites[0]));
+    EXPECT_EQ(second, fresh.site_jacobian_W(sites[1]));
+    EXPECT_EQ(kinematics.com_jacobian_W(), fresh.com_jacobian_W());
+    EXPECT_NE(first, second);
   }
 }
 
