@@ -260,7 +260,37 @@ TEST(KinematicsTest, InverseDynamicsMatchesMujocoAndTheEquationOfMotion) {
   }
 }
 
-// The dynamics seen by a finite difference: M's column i is the change of the inverse dynamics
+// What lets the controller drop its second mjData without changing a bit: the result is exactly
+// mj_rne's on a separate mjData given the same state and the same three kinematics passes.
+TEST(KinematicsTest, InverseDynamicsIsBitForBitMujocosOnASeparateMjData) {
+  const RobotModel& model = Model();
+  const mjModel& m = model.mj();
+  Kinematics kinematics(model);
+  RobotData separate(model);
+  mjData& d = separate.mj();
+  std::mt19937_64 rng(32);
+  std::uniform_real_distribution<double> unit(-1.0, 1.0);
+  Eigen::VectorXd rne(m.nv);
+  for (const State& state : TestStates(8, 4322)) {
+    Eigen::VectorXd qacc(m.nv);
+    for (int i = 0; i < m.nv; ++i) qacc[i] = 20.0 * unit(rng);
+    kinematics.Update(state.qpos, state.qvel);
+    // Queries in between must not disturb what mj_rne reads.
+    kinematics.com_jacobian_W();
+    kinematics.site_jacobian_W(Model().torso_site());
+    const Eigen::VectorXd computed = kinematics.InverseDynamics(qacc);
+    Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = state.qpos;
+    Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = state.qvel;
+    Eigen::Map<Eigen::VectorXd>(d.qacc, m.nv) = qacc;
+    mj_kinematics(&m, &d);
+    mj_comPos(&m, &d);
+    mj_comVel(&m, &d);
+    mj_rne(&m, &d, 1, rne.data());
+    for (int i = 0; i < m.nv; ++i) EXPECT_EQ(computed[i], rne[i]) << "dof " << i;
+  }
+}
+
+// The mass matrix read off the inverse dynamics: its column i is the change of the force
 // per unit qacc_i, and it must be symmetric positive definite.
 TEST(KinematicsTest, InverseDynamicsIsAffineInQaccWithASymmetricMassMatrix) {
   const RobotModel& model = Model();
@@ -449,6 +479,7 @@ TEST(KinematicsAllocationTest, UpdateAndQueriesDoNotAllocate) {
                 .x();
     sink += YawOf(kinematics.site_pose(sites[2]).rotation_W);
     sink += kinematics.InverseDynamics(state.qvel)(7);
+    sink += kinematics.InverseDynamics(state.qvel, Kinematics::Armature::kWithArmature)(8);
   }
   kinematics.Update(mapped_qpos, states[0].qvel);
   const long after = HeapAllocations();
