@@ -23,75 +23,36 @@
 
 #include "app/walk_setup.h"
 #include "config/walk_config.h"
-#include "control/walking_controller.h"
-#include "robot/robot_model.h"
-#include "sim/mujoco_robot.h"
-#include "sim/walk_runner.h"
+#include "sim/walk_session.h"
 
 namespace lipwalk::control {
 namespace {
 
-using Clock = std::chrono::steady_clock;
 
-const robot::RobotModel& WorldModel() {
-  static const robot::RobotModel model =
-      robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
-  return model;
-}
-const robot::RobotModel& ControllerModel() {
-  static const robot::RobotModel model =
-      robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
-  return model;
-}
-
-// One closed-loop walk of the demo profile, built as sim::RunWalk builds it (no pushes, no
-// noise, the world equal to the model).
+// One closed-loop walk of the demo profile: the walk session that `lipwalk walk` runs (no
+// outputs), so that the timed Step() sees exactly the states of a real walk.
 class ClosedLoop {
  public:
-  ClosedLoop()
-      : config_(config::DemoConfig()),
-        settings_(app::ToWalkingSettings(config_)),
-        scenario_(app::ToScenario(config_)) {
-    Restart();
-  }
+  ClosedLoop() : config_(config::DemoConfig()) { Restart(); }
 
   void Restart() {
-    robot_ = std::make_unique<sim::MujocoRobot>(WorldModel());
-    std::mt19937_64 rng(scenario_.regulator_seed);
-    controller_ = std::make_unique<WalkingController>(ControllerModel(), settings_, rng);
+    session_ = std::make_unique<sim::WalkSession>(app::ToScenario(config_), config_,
+                                                  sim::RunOptions{});
   }
 
-  double time_s() const { return robot_->time_s(); }
+  double time_s() const { return session_->time_s(); }
 
-  // One tick; returns the wall time of Step() alone.
+  // One tick; returns the wall time of Step() alone, as the loop measured it.
   double Tick() {
-    robot_->BeginTick();
-    const Measurement& measurement = robot_->Read();
-    const double t_s = robot_->time_s();
-    const sim::CommandSegment* segment = &scenario_.command.front();
-    for (const sim::CommandSegment& s : scenario_.command) {
-      if (s.t_s <= t_s) segment = &s;
-    }
-    const WalkCommand command{segment->vx_mps, segment->vy_mps, segment->yaw_rate_radps};
-    const Clock::time_point start = Clock::now();
-    const TorqueCommand& torque = controller_->Step(measurement, command);
-    const double tick_s = std::chrono::duration<double>(Clock::now() - start).count();
-    robot_->Write(torque);
-    robot_->FinishTick();
-    if (sim::TorsoFallen(robot_->data().mj())) fell_ = true;
-    return tick_s;
+    session_->Tick();
+    return session_->loop().last_tick().controller_s;
   }
 
-  bool fell() const { return fell_; }
-  const WalkingController& controller() const { return *controller_; }
+  bool fell() const { return session_->judge().fell(); }
 
  private:
   config::WalkConfig config_;
-  WalkingSettings settings_;
-  sim::WalkScenario scenario_;
-  std::unique_ptr<sim::MujocoRobot> robot_;
-  std::unique_ptr<WalkingController> controller_;
-  bool fell_ = false;
+  std::unique_ptr<sim::WalkSession> session_;
 };
 
 double Percentile(std::vector<double> values, double fraction) {

@@ -3,8 +3,6 @@
 #include <cmath>
 #include <string>
 
-#include <mujoco/mujoco.h>
-
 #include "common/error.h"
 
 namespace lipwalk::control {
@@ -40,7 +38,6 @@ WalkingController::WalkingController(const robot::RobotModel& model,
       references_(settings.gait),
       ik_(model, IkSettingsFor(settings)),
       output_(model, settings.pd, settings.control_period_s),
-      dynamics_data_(model),
       qvel_desired_previous_(Eigen::VectorXd::Zero(model.nv())),
       qacc_desired_(Eigen::VectorXd::Zero(model.nv())),
       feedforward_(Eigen::VectorXd::Zero(model.nv())),
@@ -203,20 +200,9 @@ void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired) 
   has_previous_qvel_desired_ = true;
   feedforward_.setZero();
   if (!settings_.pd.swing_feedforward || !gait_.stepping()) return;
-  const mjModel& m = model_->mj();
-  mjData& d = dynamics_data_.mj();
-  for (int i = 0; i < m.nq; ++i) d.qpos[i] = qpos_(i);
-  for (int i = 0; i < m.nv; ++i) {
-    d.qvel[i] = qvel_(i);
-    d.qacc[i] = qacc_desired_(i);
-  }
-  mj_kinematics(&m, &d);
-  mj_comPos(&m, &d);
-  mj_comVel(&m, &d);
   // For the swing leg's joints (no contact on that leg) these rows are exactly the torques that
   // realize qddot_d given the base's motion; the stance leg's rows would need the contact force.
-  mj_rne(&m, &d, 1, d.qfrc_inverse);
-  for (int i = 0; i < m.nv; ++i) feedforward_(i) = settings_.pd.feedforward_scale * d.qfrc_inverse[i];
+  feedforward_ = settings_.pd.feedforward_scale * kinematics_.InverseDynamics(qacc_desired_);
 }
 
 void WalkingController::PublishTelemetry() {

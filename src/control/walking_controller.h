@@ -118,8 +118,7 @@ class WalkingController {
   JointOutput output_;
   const ik::IkResult* last_ik_ = nullptr;
 
-  // The controller's own mjData for the swing leg's inverse dynamics.
-  robot::RobotData dynamics_data_;
+  // The swing leg's inverse-dynamics feed-forward.
   Eigen::VectorXd qvel_desired_previous_;
   Eigen::VectorXd qacc_desired_;
   Eigen::VectorXd feedforward_;  // nv

@@ -61,6 +61,7 @@ class WalkSession {
   const control::ControllerTelemetry& telemetry() const { return controller_.telemetry(); }
   CommandSchedule& schedule() { return schedule_; }
   const WalkJudge& judge() const { return judge_; }
+  const WalkLoop& loop() const { return loop_; }
   double time_s() const { return robot_.time_s(); }
 
  private:
