@@ -5,7 +5,8 @@
 
 namespace lipwalk::control {
 
-void CommandShaper::Update(const WalkCommand& command, bool follow, bool stepping) {
+void CommandShaper::Update(const WalkCommand& command, bool follow, bool stepping,
+                           double dt_s) {
   requested_ = command;
   auto bound = [](double value, double low, double high) {
     return std::isfinite(value) ? std::clamp(value, low, high) : 0.0;
@@ -20,13 +21,13 @@ void CommandShaper::Update(const WalkCommand& command, bool follow, bool steppin
     ++clamps_;
   }
   const WalkCommand wanted = follow ? bounded : WalkCommand{};
-  const double max_change = envelope_.acceleration_mps2 * period_s_;
+  const double max_change = envelope_.acceleration_mps2 * dt_s;
   applied_.vx_mps += std::clamp(wanted.vx_mps - applied_.vx_mps, -max_change, max_change);
   applied_.vy_mps += std::clamp(wanted.vy_mps - applied_.vy_mps, -max_change, max_change);
-  const double max_yaw_change = envelope_.yaw_acceleration_radps2 * period_s_;
+  const double max_yaw_change = envelope_.yaw_acceleration_radps2 * dt_s;
   applied_.yaw_rate_radps += std::clamp(wanted.yaw_rate_radps - applied_.yaw_rate_radps,
                                         -max_yaw_change, max_yaw_change);
-  if (stepping) heading_rad_ += applied_.yaw_rate_radps * period_s_;
+  if (stepping) heading_rad_ += applied_.yaw_rate_radps * dt_s;
 }
 
 }  // namespace lipwalk::control

@@ -18,12 +18,11 @@ struct WalkCommand {
 
 class CommandShaper {
  public:
-  CommandShaper(const CommandEnvelope& envelope, double control_period_s)
-      : envelope_(envelope), period_s_(control_period_s) {}
+  explicit CommandShaper(const CommandEnvelope& envelope) : envelope_(envelope) {}
 
-  // One tick. `follow` false: the wanted command is zero (start-up or stopping); `stepping`:
-  // the heading integrates the applied yaw rate.
-  void Update(const WalkCommand& requested, bool follow, bool stepping);
+  // One tick, `dt_s` after the last. `follow` false: the wanted command is zero (start-up or
+  // stopping); `stepping`: the heading integrates the applied yaw rate.
+  void Update(const WalkCommand& requested, bool follow, bool stepping, double dt_s);
 
   const WalkCommand& applied() const { return applied_; }
   const WalkCommand& requested() const { return requested_; }
@@ -36,7 +35,6 @@ class CommandShaper {
 
  private:
   CommandEnvelope envelope_;
-  double period_s_;
   WalkCommand requested_;
   WalkCommand applied_;
   double heading_rad_ = 0.0;

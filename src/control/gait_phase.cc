@@ -15,9 +15,9 @@ bool GaitPhase::MaybeStartStepping(double time_since_start_s) {
   return true;
 }
 
-bool GaitPhase::AdvanceStep(bool swing_foot_contact) {
-  time_in_step_s_ += period_s_;
-  time_since_touchdown_s_ += period_s_;
+bool GaitPhase::AdvanceStep(bool swing_foot_contact, double dt_s) {
+  time_in_step_s_ += dt_s;
+  time_since_touchdown_s_ += dt_s;
   const double phase_now = phase();
   const bool ends = (swing_foot_contact && phase_now >= gait_.touchdown_min_phase) ||
                     phase_now >= gait_.late_touchdown_phase;

@@ -14,13 +14,12 @@ enum class GaitMode { kStanding, kStepping, kDamping };
 
 class GaitPhase {
  public:
-  GaitPhase(const GaitSettings& gait, double control_period_s)
-      : gait_(gait), period_s_(control_period_s) {}
+  explicit GaitPhase(const GaitSettings& gait) : gait_(gait) {}
 
   // Standing -> stepping once gait.stand_s has passed since the start; true on that tick.
   bool MaybeStartStepping(double time_since_start_s);
-  // While stepping: one tick of the step clock; true when the step ends on this tick.
-  bool AdvanceStep(bool swing_foot_contact);
+  // While stepping: the step clock advances `dt_s`; true when the step ends on this tick.
+  bool AdvanceStep(bool swing_foot_contact, double dt_s);
   // The swing foot becomes the stance foot and the step clock restarts.
   void SwitchStance();
   void EnterDamping() { mode_ = GaitMode::kDamping; }
@@ -48,7 +47,6 @@ class GaitPhase {
 
  private:
   GaitSettings gait_;
-  double period_s_;
   GaitMode mode_ = GaitMode::kStanding;
   robot::Side stance_ = robot::Side::kLeft;
   double time_in_step_s_ = 0.0;

@@ -31,8 +31,8 @@ WalkingController::WalkingController(const robot::RobotModel& model,
     : model_(&model),
       settings_(settings),
       kinematics_(model),
-      command_(settings.envelope, settings.control_period_s),
-      gait_(settings.gait, settings.control_period_s),
+      command_(settings.envelope),
+      gait_(settings.gait),
       lip_(model, settings.gait, settings.footstep.velocity_source),
       footsteps_(settings, rng),
       references_(settings.gait),
@@ -145,7 +145,14 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
 
 const TorqueCommand& WalkingController::Step(const Measurement& measurement,
                                              const WalkCommand& command) {
-  if (!LoadMeasurement(measurement)) return HandleInvalidMeasurement(measurement);
+  // The controller runs on the measurement's clock: a measurement that is not newer than the
+  // last one (stale, or out of order) is invalid like a non-finite one.
+  const double dt_s = started_ ? measurement.time_s - last_measurement_time_s_
+                               : settings_.control_period_s;
+  if (!(dt_s > 0.0) || !LoadMeasurement(measurement)) {
+    return HandleInvalidMeasurement(measurement);
+  }
+  last_measurement_time_s_ = measurement.time_s;
   telemetry_.consecutive_invalid_measurements = 0;
   if (gait_.mode() == GaitMode::kDamping) return output_.DampingTorques(measured_qdot_);
   if (!started_) {
@@ -155,11 +162,12 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   }
   const double time_s = measurement.time_s - start_time_s_;
   const double walk_start_s = settings_.gait.stand_s + settings_.gait.step_in_place_s;
-  command_.Update(command, time_s >= walk_start_s && !gait_.stop_requested(), gait_.stepping());
+  command_.Update(command, time_s >= walk_start_s && !gait_.stop_requested(), gait_.stepping(),
+                  dt_s);
 
   if (gait_.MaybeStartStepping(time_s)) StartSwing();
   if (gait_.stepping()) {
-    if (gait_.AdvanceStep(foot_contact_[static_cast<int>(gait_.swing())])) EndStep();
+    if (gait_.AdvanceStep(foot_contact_[static_cast<int>(gait_.swing())], dt_s)) EndStep();
     // A clean stop keeps stepping in place, the stable state of an underactuated walker
     // (standing on the ankles after walking oscillated and fell).
     gait_.UpdateStopped(command_.applied().vx_mps, command_.applied().vy_mps);
@@ -180,18 +188,18 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   if (last_ik_->status != qp::QpStatus::kSolved) ++telemetry_.qp_failures;
   const Eigen::VectorXd& qvel_desired = last_ik_->qvel_desired;
   output_.IntegrateReference(qvel_desired, measured_q_, gait_.stepping(), gait_.stance());
-  ComputeFeedforward(qvel_desired);
+  ComputeFeedforward(qvel_desired, dt_s);
   output_.Torques(qvel_desired, measured_q_, measured_qdot_, feedforward_, gait_.stepping(),
                   gait_.stance(), gait_.time_since_touchdown_s());
   PublishTelemetry();
   return output_.torque();
 }
 
-void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired) {
+void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired, double dt_s) {
   // Desired acceleration: the low-passed rate of change of the IK's velocity (the QP solution
   // is re-solved from the measured state every tick, so its raw difference is noisy).
   if (has_previous_qvel_desired_) {
-    const double dt = settings_.control_period_s;
+    const double dt = dt_s;
     const double alpha =
         dt / (dt + std::max(0.0, settings_.pd.feedforward_acceleration_filter_s));
     qacc_desired_ += alpha * ((qvel_desired - qvel_desired_previous_) / dt - qacc_desired_);

@@ -1,13 +1,14 @@
 #pragma once
-// The walking controller, stage by stage as in the paper (see ../../README.md, "Controller"):
+// The walking controller of the paper, wired from its stages (see ../../README.md, "Controller"):
 //
-//   gait phase + stance switching  ->  LIP state of the CoM relative to the stance foot and its
-//   end-of-step prediction  ->  footstep law u = u* + K (x - x*) + phi per plane (neural
-//   regulator phi, frontal by default)  ->  task-space references (CoM height, torso upright,
-//   Bezier swing foot to u)  ->  QP inverse kinematics  ->  q_d  ->  joint PD, stance ankle limp.
+//   CommandShaper (envelope, rate limit, heading) -> GaitPhase (stance switch) ->
+//   LipStateEstimator (LIP state, end-of-step prediction) -> FootstepPlanner (u = u* + K (x - x*)
+//   + phi per plane, neural regulators on both planes) -> TaskReferences (CoM height, torso
+//   upright, Bezier swing foot to u) -> QP inverse kinematics -> JointOutput (q_d, PD with
+//   feed-forward, stance ankle limp).
 //
-// One Step() per control tick (1 kHz). Everything is allocated at construction; Step() does
-// not allocate and its work is bounded (the QP has an iteration limit).
+// One Step() per control period, on the measurement's clock. Everything is allocated at
+// construction; Step() does not allocate and its work is bounded (the QP has an iteration limit).
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -103,7 +104,7 @@ class WalkingController {
   void EndStep();
   void PlanStep();
   void FillIkTargets(ik::IkTargets* targets);
-  void ComputeFeedforward(const Eigen::VectorXd& qvel_desired);
+  void ComputeFeedforward(const Eigen::VectorXd& qvel_desired, double dt_s);
   void PublishTelemetry();
 
   const robot::RobotModel* model_;
@@ -133,6 +134,7 @@ class WalkingController {
 
   bool started_ = false;
   double start_time_s_ = 0.0;
+  double last_measurement_time_s_ = 0.0;
   Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();
   ControllerTelemetry telemetry_;
 };

@@ -34,7 +34,21 @@ void Kinematics::Update(const Eigen::Ref<const Eigen::VectorXd>& qpos,
   mj_kinematics(&m, &d);
   mj_comPos(&m, &d);
   mj_comVel(&m, &d);
-  mj_subtreeVel(&m, &d);
+  {
+    // Whole-body spatial momentum at the root's CoM c0: sum over bodies of cinert * cvel (both
+    // in the c-frame at c0), instead of mj_subtreeVel's pass over every subtree.
+    momentum_.setZero();
+    for (int b = 1; b < m.nbody; ++b) {
+      const double* i = d.cinert + 10 * b;
+      const double* v = d.cvel + 6 * b;
+      momentum_[0] += i[0] * v[0] + i[3] * v[1] + i[4] * v[2] - i[8] * v[4] + i[7] * v[5];
+      momentum_[1] += i[3] * v[0] + i[1] * v[1] + i[5] * v[2] + i[8] * v[3] - i[6] * v[5];
+      momentum_[2] += i[4] * v[0] + i[5] * v[1] + i[2] * v[2] - i[7] * v[3] + i[6] * v[4];
+      momentum_[3] += i[8] * v[1] - i[7] * v[2] + i[9] * v[3];
+      momentum_[4] += i[6] * v[2] - i[8] * v[0] + i[9] * v[4];
+      momentum_[5] += i[7] * v[0] - i[6] * v[1] + i[9] * v[5];
+    }
+  }
 }
 
 Eigen::Vector3d Kinematics::com_position_W() const {
@@ -42,7 +56,7 @@ Eigen::Vector3d Kinematics::com_position_W() const {
 }
 
 Eigen::Vector3d Kinematics::com_velocity_W() const {
-  return Eigen::Map<const Eigen::Vector3d>(data_.mj().subtree_linvel + 3 * root_body_);
+  return momentum_.tail<3>() / model_->mj().body_subtreemass[root_body_];
 }
 
 FramePose Kinematics::site_pose(int site_id) const {
@@ -60,7 +74,20 @@ Eigen::Vector3d Kinematics::site_linear_velocity_W(int site_id) {
 
 const Jacobian3& Kinematics::com_jacobian_W() {
   if (!com_jacobian_valid_) {
-    mj_jacSubtreeCom(&model_->mj(), &data_.mj(), com_jacobian_.data(), root_body_);
+    // O(nv): dof i moves its body's subtree rigidly with the motion cdof_i (angular; linear at the
+    // root's CoM c0), so column i is (m_subtree / M) (lin_i + ang_i x (c_subtree - c0)).
+    const mjModel& m = model_->mj();
+    const mjData& d = data_.mj();
+    const Eigen::Map<const Eigen::Vector3d> c0(d.subtree_com + 3 * root_body_);
+    const double inverse_mass = 1.0 / m.body_subtreemass[root_body_];
+    for (int i = 0; i < m.nv; ++i) {
+      const int body = m.dof_bodyid[i];
+      const Eigen::Map<const Eigen::Vector3d> angular(d.cdof + 6 * i);
+      const Eigen::Map<const Eigen::Vector3d> linear(d.cdof + 6 * i + 3);
+      const Eigen::Map<const Eigen::Vector3d> c(d.subtree_com + 3 * body);
+      com_jacobian_.col(i) =
+          (m.body_subtreemass[body] * inverse_mass) * (linear + angular.cross(c - c0));
+    }
     com_jacobian_valid_ = true;
   }
   return com_jacobian_;
@@ -79,10 +106,8 @@ const Jacobian6& Kinematics::site_jacobian_W(int site_id) {
 }
 
 Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& point_W) const {
-  // subtree_angmom is about the subtree's CoM; shift it: L_p = L_c + m (c - p) x v_c.
-  const mjData& d = data_.mj();
-  const Eigen::Vector3d about_com =
-      Eigen::Map<const Eigen::Vector3d>(d.subtree_angmom + 3 * root_body_);
+  // The momentum's angular part is about the CoM; shift it: L_p = L_c + m (c - p) x v_c.
+  const Eigen::Vector3d about_com = momentum_.head<3>();
   const double mass = model_->mj().body_subtreemass[root_body_];
   return about_com + mass * (com_position_W() - point_W).cross(com_velocity_W());
 }

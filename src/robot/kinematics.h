@@ -75,6 +75,7 @@ class Kinematics {
   std::vector<char> site_jacobian_valid_;   // for the state of the last Update()
   Eigen::VectorXd generalized_force_;  // InverseDynamics' result
   int root_body_;
+  Eigen::Matrix<double, 6, 1> momentum_ = Eigen::Matrix<double, 6, 1>::Zero();  // ang at c0; lin
 };
 
 // Orientation error of the paper (quaternion form): e = eta_d eps - eta eps_d + eps_d x eps, for

@@ -12,7 +12,7 @@ constexpr double kPeriod_s = 0.001;
 using robot::Side;
 
 GaitPhase SteppingGait(const GaitSettings& gait) {
-  GaitPhase phase(gait, kPeriod_s);
+  GaitPhase phase(gait);
   EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s - kPeriod_s));
   EXPECT_EQ(phase.mode(), GaitMode::kStanding);
   EXPECT_TRUE(phase.MaybeStartStepping(gait.stand_s));
@@ -38,11 +38,11 @@ TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
   // A contact before touchdown_min_phase does not end the step.
   int ticks = 0;
   while (phase.phase() + kPeriod_s / gait.step_time_s < gait.touchdown_min_phase - 1e-9) {
-    ASSERT_FALSE(phase.AdvanceStep(true)) << phase.phase();
+    ASSERT_FALSE(phase.AdvanceStep(true, kPeriod_s)) << phase.phase();
     ++ticks;
   }
   bool ended = false;
-  for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true);
+  for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true, kPeriod_s);
   EXPECT_TRUE(ended);
   EXPECT_GE(phase.phase(), gait.touchdown_min_phase);
   EXPECT_EQ(phase.late_touchdowns(), 0);
@@ -59,7 +59,7 @@ TEST(GaitPhaseTest, WithoutContactTheStepEndsLateAndIsCounted) {
   GaitPhase phase = SteppingGait(gait);
   phase.SwitchStance();
   int ticks = 0;
-  while (!phase.AdvanceStep(false)) ++ticks;
+  while (!phase.AdvanceStep(false, kPeriod_s)) ++ticks;
   EXPECT_NEAR(phase.phase(), gait.late_touchdown_phase, kPeriod_s / gait.step_time_s + 1e-9);
   EXPECT_EQ(phase.late_touchdowns(), 1);
 }
@@ -80,7 +80,7 @@ TEST(GaitPhaseTest, AStopEndsThreeStepsAfterTheCommandIsZero) {
 }
 
 TEST(GaitPhaseTest, DampingIsNeverLeft) {
-  GaitPhase phase(GaitSettings{}, kPeriod_s);
+  GaitPhase phase(GaitSettings{});
   phase.EnterDamping();
   EXPECT_FALSE(phase.MaybeStartStepping(100.0));
   EXPECT_EQ(phase.mode(), GaitMode::kDamping);

@@ -1,5 +1,6 @@
-// The wired controller without a simulator: torques are held on an invalid measurement, a
-// burst of them ends in damping, and a tick allocates nothing on the heap.
+// The wired controller without a simulator: torques are held on an invalid (non-finite or stale)
+// measurement, a burst of them ends in damping, the clock is the measurement's, and a tick
+// allocates nothing on the heap.
 
 #include "control/walking_controller.h"
 
@@ -41,6 +42,21 @@ TEST(WalkingControllerTest, AnInvalidMeasurementHoldsTheLastTorquesAndIsCounted)
   EXPECT_EQ(controller.telemetry().mode, GaitMode::kStanding);
   // A valid one resets the run of invalid ones.
   m.time_s = bad.time_s + 0.001;
+  controller.Step(m, WalkCommand{});
+  EXPECT_EQ(controller.telemetry().consecutive_invalid_measurements, 0);
+}
+
+TEST(WalkingControllerTest, AMeasurementThatIsNotNewerIsInvalid) {
+  std::mt19937_64 rng(7);
+  WalkingController controller(Model(), WalkingSettings{}, rng);
+  Measurement m = StandingMeasurement(1.0);
+  const TorqueCommand first = controller.Step(m, WalkCommand{});
+  // The same time again (a stale sample), then an older one: held, counted.
+  EXPECT_EQ(controller.Step(m, WalkCommand{}).torque_Nm, first.torque_Nm);
+  m.time_s = 0.999;
+  EXPECT_EQ(controller.Step(m, WalkCommand{}).torque_Nm, first.torque_Nm);
+  EXPECT_EQ(controller.telemetry().invalid_measurements, 2);
+  m.time_s = 1.001;
   controller.Step(m, WalkCommand{});
   EXPECT_EQ(controller.telemetry().consecutive_invalid_measurements, 0);
 }
