@@ -9,18 +9,35 @@
 # start-up whatever the command. Disturbances are forces on the torso in the world frame, e.g.
 #   disturbances:
 #     - {t_s: 20.0, force_N: [0.0, 50.0, 0.0], duration_s: 0.1}
+#
+# The world: section is what the simulated world has that the controller's model does not
+# (friction, terrain, a payload, sensor noise, actuation latency, a measurement fault); its
+# defaults are the world as modelled. Terrains other than flat need sim.model:
+# models/scene_terrain.xml, e.g.
+#   world:
+#     terrain: {kind: slope, slope_deg: 10.0, start_x_m: 1.0}      # + uphill along +x
+#     terrain: {kind: cross_slope, slope_deg: 5.0, start_x_m: 1.0} # + rises toward +y
+#     terrain: {kind: step, height_m: 0.05, start_x_m: 1.5}        # + up, - down
+#     terrain: {kind: bumps, height_m: 0.02, cell_m: 0.1, start_x_m: 1.0}  # seeded by sim.seed
+# A terrain key the kind does not use is ignored.
 sim:                                # simulation
   duration_s: 30                    # simulated time; (0, 3600]
   seed: 1                           # seeds every random draw of the run; integer >= 0
   model: ""                         # scene MJCF path; empty: the shipped models/scene.xml
   log_rate_hz: 100                  # rows per second of log.csv; [10, 1000]
-  friction: 1                       # floor sliding friction coefficient; [0.05, 3]
   stop_at_end_s: 4                  # last seconds: clean stop, stepping in place (0: walk to the end); [0, 3600]
 command:                            # piecewise-constant velocity schedule, sorted by t_s
   - {t_s: 0, vx_mps: 0, vy_mps: 0, yaw_rate_radps: 0}
   - {t_s: 3, vx_mps: 0.1, vy_mps: 0, yaw_rate_radps: 0}
   - {t_s: 15, vx_mps: 0.2, vy_mps: 0, yaw_rate_radps: 0}
 disturbances: []                    # forces on the torso, in any order
+world:                              # the simulated world's departures from the model
+  friction: 1                       # ground sliding friction coefficient; [0.05, 3]
+  terrain: {kind: flat, slope_deg: 0, height_m: 0.02, cell_m: 0.1, start_x_m: 1}  # the ground
+  payload: {mass_kg: 0, com_offset_m: [0, 0, 0]}  # payload on the torso (world only)
+  sensor_noise: {encoder_rad: 0, encoder_velocity_radps: 0, imu_tilt_rad: 0, gyro_radps: 0}  # Gaussian noise per tick, seeded by sim.seed
+  actuation_delay_ticks: 0          # torques reach the motors this many control ticks late; integer in [0, 20]
+  measurement_fault: {t_s: 0, ticks: 0}  # invalid measurements from t_s on
 control_period_s: 0.001             # control tick: controller, IK and backend; [5e-04, 0.01]
 envelope:                           # command limits: clamped beyond, rate limited
   max_forward_mps: 1                # largest vx; [0, 1.5]
@@ -38,7 +55,7 @@ gait:                               # step timing and geometry
   touchdown_min_phase: 0.95         # earliest switch on contact, x T; [0.3, 1]
   late_touchdown_phase: 1.3         # switch anyway, x T; [1, 2]
   swing_target_freeze_phase: 0.85   # the landing point stops moving, x T; [0.3, 1]
-  swing_horizontal_finish_phase: 0.85  # swing foot's horizontal motion done at, x T; [0.3, 1]
+  swing_horizontal_finish_phase: 0.85  # swing foot's horizontal motion done at, x T; [0.5, 1]
   stand_s: 1                        # balance before stepping; [0, 10]
   step_in_place_s: 2                # stepping in place before the command; [0, 30]
   turn_lookahead_steps: 0.5         # turning: steps planned in the heading of touchdown + this x T; [0, 2]

@@ -1,8 +1,8 @@
 # `lipwalk experiment robustness`, the model-mismatch and terrain cases: 30 s at vx 0.2 m/s,
 # each run with the frontal neural regulator on and off (the experiment sets
-# footstep.frontal.adapt). The mismatch itself (payload, friction, noise, latency, terrain) is set
-# by the experiment in code, in the simulated world only. sim.seed seeds the noise, the rough
-# ground and (with robustness-push.yaml) the push times.
+# footstep.frontal.adapt). The cases themselves (payload, friction, noise, latency, terrain) are
+# in robustness-cases.yaml, each a set of keys applied on top of this file, in the simulated
+# world only. sim.seed seeds the noise, the bumps and (with robustness-push.yaml) the push times.
 sim:
   duration_s: 30
   seed: 1

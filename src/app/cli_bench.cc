@@ -99,7 +99,7 @@ nlohmann::json BenchLoop(double duration_s) {
   config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(duration_s),
                         "bench loop");
   const sim::WalkSummary summary =
-      sim::RunWalk(ToScenario(walk_config), walk_config, sim::RunOptions{});
+      sim::RunWalk(walk_config, walk_config, sim::RunOptions{});
   nlohmann::json json;
   json["realtime_factor"] = summary.realtime_factor;
   json["controller_share"] = summary.controller_share;

@@ -6,6 +6,7 @@
 // with the paper's number beside ours. DIR/experiment.json lists the runs for that script.
 
 #include <nlohmann/json.hpp>
+#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -113,58 +114,77 @@ struct ExperimentOptions {
 
 // --- `lipwalk experiment robustness` -------------------------------------------------------
 
+// A mismatch or terrain case of configs/experiments/robustness-cases.yaml: the keys it sets on
+// top of robustness.yaml, each as a "key=value" assignment (the value in YAML).
 struct RobustnessCase {
   std::string name;
   std::string group;  // "nominal", "mismatch" or "terrain"
   std::string label;
-  std::function<void(sim::WalkScenario*)> apply;
+  std::vector<std::string> assignments;
 };
 
-std::vector<RobustnessCase> RobustnessCases() {
-  const std::string terrain_scene =
-      (DataDir() / "models" / "scene_terrain.xml").string();
-  auto slope = [terrain_scene](double deg) {
-    return [terrain_scene, deg](sim::WalkScenario* s) {
-      s->model_path = terrain_scene;
-      s->terrain.kind = sim::TerrainKind::kSlope;
-      s->terrain.slope_deg = deg;
-    };
-  };
-  auto rough = [terrain_scene](double height_m) {
-    return [terrain_scene, height_m](sim::WalkScenario* s) {
-      s->model_path = terrain_scene;
-      s->terrain.kind = sim::TerrainKind::kRough;
-      s->terrain.bump_height_m = height_m;
-      s->terrain.bump_cell_m = 0.1;
-    };
-  };
-  return {
-      {"nominal", "nominal", "flat floor, friction 1, exact sensors, no latency",
-       [](sim::WalkScenario*) {}},
-      {"payload", "mismatch", "torso payload +10 kg, torso CoM +3 cm forward (world only)",
-       [](sim::WalkScenario* s) {
-         s->mismatch.torso_payload_kg = 10.0;
-         s->mismatch.torso_com_offset_m = Eigen::Vector3d(0.03, 0.0, 0.0);
-       }},
-      {"friction-0.5", "mismatch", "ground friction 0.5",
-       [](sim::WalkScenario* s) { s->friction = 0.5; }},
-      {"sensor-noise", "mismatch",
-       "sensor noise: encoders 1e-3 rad, joint rates 1e-2 rad/s, IMU tilt 5e-3 rad, gyro "
-       "1e-2 rad/s (Gaussian, per tick)",
-       [](sim::WalkScenario* s) { s->noise = sim::SensorNoise{1e-3, 1e-2, 5e-3, 1e-2}; }},
-      {"latency-2ms", "mismatch", "actuation latency 2 ms",
-       [](sim::WalkScenario* s) { s->actuation_delay_ticks = 2; }},
-      {"latency-3ms", "mismatch", "actuation latency 3 ms",
-       [](sim::WalkScenario* s) { s->actuation_delay_ticks = 3; }},
-      {"slope-up-5", "terrain", "slope 5 deg up (from x = 1 m)", slope(5.0)},
-      {"slope-up-10", "terrain", "slope 10 deg up (from x = 1 m)", slope(10.0)},
-      {"slope-down-5", "terrain", "slope 5 deg down (from x = 1 m)", slope(-5.0)},
-      {"slope-down-10", "terrain", "slope 10 deg down (from x = 1 m)", slope(-10.0)},
-      {"rough-2cm", "terrain", "rough ground: 10 cm cells, heights uniform in [0, 2 cm] (seeded)",
-       rough(0.02)},
-      {"rough-1cm", "terrain", "rough ground: 10 cm cells, heights uniform in [0, 1 cm] (seeded)",
-       rough(0.01)},
-  };
+std::string CaseText(const YAML::Node& node, const std::string& where, const std::string& key) {
+  const YAML::Node value = node[key];
+  if (!value || !value.IsScalar() || value.Scalar().empty()) {
+    throw InputError(where + ": expected a non-empty text for " + key);
+  }
+  return value.Scalar();
+}
+
+// The cases in file order. A relative sim.model is a path in the data folder (the shipped
+// scenes), so the experiment runs from any working directory.
+std::vector<RobustnessCase> LoadRobustnessCases(const fs::path& path) {
+  if (!fs::is_regular_file(path)) {
+    throw RunError("the experiment's configuration " + path.string() + " is missing");
+  }
+  YAML::Node document;
+  try {
+    document = YAML::LoadFile(path.string());
+  } catch (const YAML::Exception& error) {
+    throw InputError(path.string() + ": malformed YAML: " + error.msg);
+  }
+  const YAML::Node list = document["cases"];
+  if (!list || !list.IsSequence() || list.size() == 0) {
+    throw InputError(path.string() + ": expected a non-empty list 'cases'");
+  }
+  std::vector<RobustnessCase> cases;
+  for (std::size_t i = 0; i < list.size(); ++i) {
+    const YAML::Node node = list[i];
+    const std::string where = path.string() + ": cases[" + std::to_string(i) + "]";
+    if (!node.IsMap()) throw InputError(where + ": expected {name, group, label, set}");
+    for (const auto& entry : node) {
+      const std::string key = entry.first.as<std::string>();
+      if (key != "name" && key != "group" && key != "label" && key != "set") {
+        throw InputError(where + ": unknown key '" + key + "' (expected name, group, label, set)");
+      }
+    }
+    RobustnessCase c{CaseText(node, where, "name"), CaseText(node, where, "group"),
+                     CaseText(node, where, "label"), {}};
+    for (const RobustnessCase& other : cases) {
+      if (other.name == c.name) throw InputError(where + ": case '" + c.name + "' is repeated");
+    }
+    YAML::Node set = node["set"];
+    if (set && !set.IsNull() && !set.IsMap()) {
+      throw InputError(where + ".set: expected configuration keys, as in a configuration file");
+    }
+    if (set && set.IsMap()) {
+      YAML::Node model = set["sim"] && set["sim"].IsMap() ? set["sim"]["model"] : YAML::Node();
+      if (model && model.IsScalar() && !model.Scalar().empty() &&
+          fs::path(model.Scalar()).is_relative()) {
+        set["sim"]["model"] = (DataDir() / model.Scalar()).string();
+      }
+      for (const auto& entry : set) {
+        c.assignments.push_back(entry.first.as<std::string>() + "=" + YAML::Dump(entry.second));
+      }
+    }
+    // Checked here, before any walk: every key and value of every case.
+    config::WalkConfig probe;
+    for (const std::string& assignment : c.assignments) {
+      config::ApplyOverride(probe, assignment, where + " '" + c.name + "'.set");
+    }
+    cases.push_back(std::move(c));
+  }
+  return cases;
 }
 
 config::WalkConfig LoadExperimentConfig(const fs::path& path,
@@ -236,16 +256,17 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
     sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0};
     sweep.trials = 20;
   }
-  const sim::WalkScenario push_base = ToScenario(push_config);
+  const config::WalkConfig& push_base = push_config;
   const control::WalkingSettings push_settings = push_config;
-  std::mt19937_64 push_rng(push_base.seed);
+  std::mt19937_64 push_rng(push_base.sim.seed);
   const std::vector<sim::PushTrial> trials = sim::MakePushTrials(sweep, push_rng);
   std::vector<sim::WalkJob> jobs;
   for (const sim::PushTrial& trial : trials) {
     jobs.push_back({sim::PushScenario(push_base, sweep, trial), push_settings});
   }
   // Mismatch and terrain, frontal regulator on and off.
-  const std::vector<RobustnessCase> cases = RobustnessCases();
+  const std::vector<RobustnessCase> cases =
+      LoadRobustnessCases(config_dir / "robustness-cases.yaml");
   struct CaseRun {
     const RobustnessCase* spec;
     bool regulator;
@@ -260,9 +281,10 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
       if (options.quick) {
         config::ApplyOverride(walk_config, "sim.duration_s=12", "experiment robustness --quick");
       }
-      sim::WalkScenario scenario = ToScenario(walk_config);
-      c.apply(&scenario);
-      jobs.push_back({scenario, walk_config});
+      for (const std::string& assignment : c.assignments) {
+        config::ApplyOverride(walk_config, assignment, "robustness-cases.yaml '" + c.name + "'");
+      }
+      jobs.push_back({walk_config, walk_config});
       case_runs.push_back({&c, regulator});
     }
   }
@@ -277,10 +299,11 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
   manifest["experiment"] = experiment.name;
   manifest["description"] = experiment.description;
   manifest["configs"] = {"configs/experiments/robustness-push.yaml",
-                         "configs/experiments/robustness.yaml"};
+                         "configs/experiments/robustness.yaml",
+                         "configs/experiments/robustness-cases.yaml"};
   manifest["overrides"] = options.overrides;
   manifest["quick"] = options.quick;
-  manifest["seed"] = push_base.seed;
+  manifest["seed"] = push_base.sim.seed;
   manifest["threads"] = threads;
   manifest["push"] = {{"vx_mps", push_base.command.back().vx_mps},
                       {"duration_s", sweep.push_duration_s},
@@ -393,7 +416,7 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
       walk_config.sim.duration_s = start_s + ramp_s + hold_s;
       walk_config.sim.stop_at_end_s = 0.0;
       config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
-      jobs.push_back({ToScenario(walk_config), walk_config});
+      jobs.push_back({walk_config, walk_config});
       runs.push_back({&direction, level, command});
     }
   }
@@ -430,7 +453,7 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
          {"cmd_vx_mps", runs[k].command.vx_mps},
          {"cmd_vy_mps", runs[k].command.vy_mps},
          {"cmd_yaw_rate_radps", runs[k].command.yaw_rate_radps},
-         {"duration_s", jobs[k].scenario.duration_s},
+         {"duration_s", jobs[k].scenario.sim.duration_s},
          {"fell", s.fell},
          {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},
          {"window_s", {segment.window_start_s, segment.t_end_s}},
@@ -464,7 +487,7 @@ sim::WalkSummary RunOne(const fs::path& config_path, const RunSpec& run,
   sim::RunOptions run_options;
   run_options.out_dir = run_dir.string();
   run_options.progress = !quiet;
-  return sim::RunWalk(ToScenario(walk_config), walk_config, run_options);
+  return sim::RunWalk(walk_config, walk_config, run_options);
 }
 
 int RunExperimentCommand(const ExperimentOptions& options) {

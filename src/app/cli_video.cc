@@ -37,20 +37,20 @@ struct VideoOptions {
 int RunVideoCommand(const VideoOptions& options) {
   const config::WalkConfig walk_config =
       ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
-  const sim::WalkScenario scenario = ToScenario(walk_config);
   // The renderer's own copy of the model: same geometry as the simulated world.
   const robot::RobotModel model = robot::RobotModel::Load(
-      scenario.model_path.empty() ? robot::RobotModel::DefaultScenePath() : scenario.model_path);
+      walk_config.sim.model.empty() ? robot::RobotModel::DefaultScenePath()
+                                  : walk_config.sim.model);
   render::VideoSettings video_settings;
   video_settings.path = (std::filesystem::path(options.out_dir) / "walk.mp4").string();
   video_settings.width = options.width;
   video_settings.height = options.height;
   video_settings.fps = options.fps;
-  video_settings.duration_s = scenario.duration_s;
+  video_settings.duration_s = walk_config.sim.duration_s;
   render::ValidateVideoSettings(model.mj(), video_settings);
 
   PrepareOutputFolder(options.out_dir, "--out");
-  render::WalkVideo video(model, video_settings, scenario.command);
+  render::WalkVideo video(model, video_settings, walk_config.command);
   {
     std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
     if (!effective) throw InputError("--out '" + options.out_dir + "': folder is not writable");
@@ -61,7 +61,7 @@ int RunVideoCommand(const VideoOptions& options) {
   run_options.out_dir = options.out_dir;
   run_options.progress = !options.quiet;
   // The walk runner's loop, a frame rendered after each tick that is due one.
-  sim::WalkSession session(scenario, walk_config, run_options);
+  sim::WalkSession session(walk_config, walk_config, run_options);
   while (!session.done()) {
     session.Tick();
     video.OnTick(session.state(), session.telemetry());

@@ -38,7 +38,7 @@ int RunViewCommand(const ViewOptions& options) {
     CheckWritableFolder(folder.empty() ? std::filesystem::path(".") : folder, "--screenshot");
   }
   render::ViewerOptions viewer;
-  viewer.scenario = ToScenario(walk_config);
+  viewer.scenario = walk_config;
   viewer.settings = walk_config;
   viewer.width = options.width;
   viewer.height = options.height;

@@ -34,7 +34,7 @@ int RunWalkCommand(const WalkOptions& options) {
   run_options.out_dir = options.out_dir;
   run_options.progress = !options.quiet;
   const sim::WalkSummary summary =
-      sim::RunWalk(ToScenario(walk_config), walk_config, run_options);
+      sim::RunWalk(walk_config, walk_config, run_options);
   // Written after the run, beside the summary: a run that failed leaves no outputs behind.
   {
     std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");

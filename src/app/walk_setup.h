@@ -18,6 +18,4 @@ config::WalkConfig ResolveWalkConfig(const std::string& config_path,
                                      const std::vector<std::string>& overrides,
                                      double duration_s);
 
-sim::WalkScenario ToScenario(const config::WalkConfig& config);
-
 }  // namespace lipwalk::app

@@ -32,7 +32,6 @@ void SimConfig::Describe(Fields& f) {
   f.Int("seed", &S::seed, 0, kAnySeed, "seeds every random draw of the run");
   f.Text("model", &S::model, "scene MJCF path; empty: the shipped models/scene.xml");
   f.Number("log_rate_hz", &S::log_rate_hz, Closed(10.0, 1000.0), "rows per second of log.csv");
-  f.Number("friction", &S::friction, Closed(0.05, 3.0), "floor sliding friction coefficient");
   f.Number("stop_at_end_s", &S::stop_at_end_s, Closed(0.0, 3600.0),
            "last seconds: clean stop, stepping in place (0: walk to the end)");
 }
@@ -57,12 +56,70 @@ void Disturbance::Describe(Fields& f) {
 }
 
 template <class Fields>
+void Terrain::Describe(Fields& f) {
+  using S = Terrain;
+  f.Flow();
+  f.Choice("kind", &S::kind, TerrainKindNames(),
+           "ground after start_x_m (all but flat need models/scene_terrain.xml); keys a kind "
+           "does not use are ignored");
+  f.Number("slope_deg", &S::slope_deg, Closed(-20.0, 20.0),
+           "slope: + uphill along +x; cross_slope: + rises toward +y");
+  f.Number("height_m", &S::height_m, Closed(-0.3, 0.3),
+           "step: + up, - down; bumps: largest bump (>= 0)");
+  f.Number("cell_m", &S::cell_m, Closed(0.02, 2.0), "bumps: side of a square cell");
+  f.Number("start_x_m", &S::start_x_m, Closed(-1.0, 10.0), "end of the flat start area (x)");
+  f.Invariant("height_m", [](const S& t) { return t.kind != TerrainKind::kBumps || t.height_m >= 0.0; },
+              "bumps need height_m >= 0");
+}
+
+template <class Fields>
+void Payload::Describe(Fields& f) {
+  using S = Payload;
+  f.Flow();
+  f.Number("mass_kg", &S::mass_kg, Closed(-10.0, 50.0), "added to the torso (world only)");
+  f.Numbers("com_offset_m", &S::com_offset_m, Closed(-0.2, 0.2),
+            "torso centre-of-mass shift, torso frame (+x forward)");
+}
+
+template <class Fields>
+void SensorNoise::Describe(Fields& f) {
+  using S = SensorNoise;
+  f.Flow();
+  f.Number("encoder_rad", &S::encoder_rad, Closed(0.0, 0.1), "joint position noise, std");
+  f.Number("encoder_velocity_radps", &S::encoder_velocity_radps, Closed(0.0, 1.0),
+           "joint velocity noise, std");
+  f.Number("imu_tilt_rad", &S::imu_tilt_rad, Closed(0.0, 0.1), "IMU roll / pitch noise, std");
+  f.Number("gyro_radps", &S::gyro_radps, Closed(0.0, 1.0), "IMU angular rate noise, std");
+}
+
+template <class Fields>
+void MeasurementFault::Describe(Fields& f) {
+  using S = MeasurementFault;
+  f.Flow();
+  f.Number("t_s", &S::t_s, Closed(0.0, 3600.0), "start, in simulated time");
+  f.Int("ticks", &S::ticks, 0, 100000, "control ticks with one invalid field each (0: none)");
+}
+
+template <class Fields>
+void WorldConfig::Describe(Fields& f) {
+  using S = WorldConfig;
+  f.Number("friction", &S::friction, Closed(0.05, 3.0), "ground sliding friction coefficient");
+  f.Section("terrain", &S::terrain, "the ground");
+  f.Section("payload", &S::payload, "payload on the torso (world only)");
+  f.Section("sensor_noise", &S::sensor_noise, "Gaussian noise per tick, seeded by sim.seed");
+  f.Int("actuation_delay_ticks", &S::actuation_delay_ticks, 0, 20,
+        "torques reach the motors this many control ticks late");
+  f.Section("measurement_fault", &S::measurement_fault, "invalid measurements from t_s on");
+}
+
+template <class Fields>
 void WalkConfig::Describe(Fields& f) {
   using S = WalkConfig;
   f.Section("sim", &S::sim, "simulation");
   f.List("command", &S::command, "piecewise-constant velocity schedule, sorted by t_s",
          schema::StrictlyIncreasing("t_s", &CommandSegment::t_s));
   f.List("disturbances", &S::disturbances, "forces on the torso, in any order");
+  f.Section("world", &S::world, "the simulated world's departures from the model");
   control::WalkingSettings::Describe(f);
 }
 
@@ -230,8 +287,11 @@ std::string ToString(control::ReferenceIntegration integration) {
 LIPWALK_CONFIG_EQUALITY(SimConfig)
 LIPWALK_CONFIG_EQUALITY(CommandSegment)
 LIPWALK_CONFIG_EQUALITY(Disturbance)
+LIPWALK_CONFIG_EQUALITY(WorldConfig)
 LIPWALK_CONFIG_EQUALITY(WalkConfig)
 #undef LIPWALK_CONFIG_EQUALITY
+
+std::string ToString(TerrainKind kind) { return schema::NameOf(TerrainKindNames(), kind); }
 
 std::ostream& operator<<(std::ostream& out, const WalkConfig& config) {
   return out << ToYaml(config);

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "config/world_config.h"
 #include "control/walking_settings.h"
 
 namespace lipwalk::config {
@@ -20,7 +21,6 @@ struct SimConfig {
   std::uint64_t seed = 1;
   std::string model;  // scene MJCF path as written; empty = the shipped models/scene.xml
   double log_rate_hz = 100.0;
-  double friction = 1.0;  // floor sliding friction coefficient
   double stop_at_end_s = 0.0;  // the last seconds: stop walking, step in place; 0 walks on
 
   template <class Fields>
@@ -52,11 +52,13 @@ struct Disturbance {
 
 // A run: the simulation, its schedule and the controller's settings, which are the settings
 // structs of the controller's stages themselves (control::WalkingSettings, its sections gait,
-// envelope, footstep, regulator, ik, pd): a WalkConfig is passed to the controller as it is.
+// envelope, footstep, regulator, ik, pd): a WalkConfig is passed to the controller as it is, and
+// the simulation (sim::WalkSession) reads its sim, command, disturbances and world.
 struct WalkConfig : control::WalkingSettings {
   SimConfig sim;
   std::vector<CommandSegment> command{CommandSegment{}};  // sorted by t_s
   std::vector<Disturbance> disturbances;
+  WorldConfig world;
 
   template <class Fields>
   static void Describe(Fields& f);  // walk_config.cc
@@ -109,6 +111,8 @@ bool operator==(const CommandSegment& a, const CommandSegment& b);
 bool operator!=(const CommandSegment& a, const CommandSegment& b);
 bool operator==(const Disturbance& a, const Disturbance& b);
 bool operator!=(const Disturbance& a, const Disturbance& b);
+bool operator==(const WorldConfig& a, const WorldConfig& b);
+bool operator!=(const WorldConfig& a, const WorldConfig& b);
 bool operator==(const WalkConfig& a, const WalkConfig& b);
 bool operator!=(const WalkConfig& a, const WalkConfig& b);
 

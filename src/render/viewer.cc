@@ -41,20 +41,20 @@ std::string Format(const char* format, double a, double b = 0.0) {
 }
 
 // The renderer's own copy of the model: the geometry of the simulated world.
-robot::RobotModel LoadRenderModel(const sim::WalkScenario& scenario) {
+robot::RobotModel LoadRenderModel(const sim::WalkConfig& scenario) {
   return robot::RobotModel::Load(
-      scenario.model_path.empty() ? robot::RobotModel::DefaultScenePath() : scenario.model_path);
+      scenario.sim.model.empty() ? robot::RobotModel::DefaultScenePath() : scenario.sim.model);
 }
 
 // The session's scenario: the world of the configuration, the first command, no end; the keys
 // add commands and pushes to its schedule as they come.
-sim::WalkScenario InteractiveScenario(const sim::WalkScenario& configured) {
-  sim::WalkScenario scenario = configured;
+sim::WalkConfig InteractiveScenario(const sim::WalkConfig& configured) {
+  sim::WalkConfig scenario = configured;
   const sim::CommandSegment& first = configured.command.front();
   scenario.command = {sim::CommandSegment{0.0, first.vx_mps, first.vy_mps, 0.0}};
   scenario.disturbances.clear();
-  scenario.fault = sim::MeasurementFault{};
-  scenario.stop_at_end_s = 0.0;
+  scenario.world.measurement_fault = sim::MeasurementFault{};
+  scenario.sim.stop_at_end_s = 0.0;
   return scenario;
 }
 
@@ -103,7 +103,7 @@ class Viewer {
   }
 
   ViewerOptions options_;
-  const sim::WalkScenario scenario_;
+  const sim::WalkConfig scenario_;
   const robot::RobotModel render_model_;
   GlWindow window_;  // before the renderer: it needs the OpenGL context
   SceneRenderer renderer_;
@@ -208,7 +208,7 @@ void Viewer::OnKey(int key, int action, int mods) {
       if (action == GLFW_PRESS) {
         const double force_y_N = (mods & GLFW_MOD_SHIFT) ? -kPushForce_N : kPushForce_N;
         session_->schedule().AddPush(sim::Disturbance{
-            session_->time_s(), Eigen::Vector3d(0.0, force_y_N, 0.0), kPushDuration_s});
+            session_->time_s(), {0.0, force_y_N, 0.0}, kPushDuration_s});
         push_until_s_ = session_->time_s() + kPushDuration_s;
       }
       break;

@@ -23,7 +23,7 @@ namespace lipwalk::render {
 struct ViewerOptions {
   // The world (model, friction, regulator seed) and the command at start: the scenario's first
   // command segment. Its schedule and pushes are not replayed: the keys drive the command.
-  sim::WalkScenario scenario;
+  sim::WalkConfig scenario;
   control::WalkingSettings settings;
   int width = 1280;
   int height = 720;

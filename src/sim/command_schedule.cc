@@ -4,11 +4,11 @@
 
 namespace lipwalk::sim {
 
-CommandSchedule::CommandSchedule(const WalkScenario& scenario, PushTarget* push_target)
+CommandSchedule::CommandSchedule(const WalkConfig& scenario, PushTarget* push_target)
     : commands_(scenario.command),
       pushes_(scenario.disturbances),
-      has_stop_(scenario.stop_at_end_s > 0.0),
-      stop_from_s_(scenario.duration_s - scenario.stop_at_end_s),
+      has_stop_(scenario.sim.stop_at_end_s > 0.0),
+      stop_from_s_(scenario.sim.duration_s - scenario.sim.stop_at_end_s),
       push_target_(push_target) {
   if (commands_.empty()) throw InputError("the command schedule is empty");
   if (!pushes_.empty() && push_target_ == nullptr) {
@@ -27,7 +27,7 @@ const CommandSegment& CommandSchedule::SegmentAt(double t_s) const {
 Eigen::Vector3d CommandSchedule::PushAt(double t_s) const {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   for (const Disturbance& push : pushes_) {
-    if (t_s >= push.t_s && t_s < push.t_s + push.duration_s) force += push.force_N;
+    if (t_s >= push.t_s && t_s < push.t_s + push.duration_s) force += Eigen::Vector3d(push.force_N[0], push.force_N[1], push.force_N[2]);
   }
   return force;
 }

@@ -21,7 +21,7 @@ class PushTarget {
 class CommandSchedule final : public LoopPart {
  public:
   // `push_target` may be null only if the scenario has no disturbances (throws InputError).
-  CommandSchedule(const WalkScenario& scenario, PushTarget* push_target);
+  CommandSchedule(const WalkConfig& scenario, PushTarget* push_target);
 
   // The last segment starting at or before t_s (the first one before it starts).
   const CommandSegment& SegmentAt(double t_s) const;

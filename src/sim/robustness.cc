@@ -33,13 +33,14 @@ Eigen::Vector3d PushDirection(const std::string& direction) {
   throw InputError("push direction '" + direction + "': expected +x, -x, +y or -y");
 }
 
-WalkScenario PushScenario(const WalkScenario& base, const PushSweep& sweep,
-                          const PushTrial& trial) {
-  WalkScenario scenario = base;
-  scenario.disturbances = {Disturbance{
-      trial.push_time_s, PushDirection(trial.direction) * (trial.impulse_Ns / sweep.push_duration_s),
-      sweep.push_duration_s}};
-  scenario.duration_s = trial.push_time_s + sweep.push_duration_s + sweep.survive_s;
+WalkConfig PushScenario(const WalkConfig& base, const PushSweep& sweep,
+                        const PushTrial& trial) {
+  WalkConfig scenario = base;
+  const Eigen::Vector3d force_N =
+      PushDirection(trial.direction) * (trial.impulse_Ns / sweep.push_duration_s);
+  scenario.disturbances = {
+      Disturbance{trial.push_time_s, {force_N(0), force_N(1), force_N(2)}, sweep.push_duration_s}};
+  scenario.sim.duration_s = trial.push_time_s + sweep.push_duration_s + sweep.survive_s;
   return scenario;
 }
 

@@ -40,11 +40,11 @@ std::vector<PushTrial> MakePushTrials(const PushSweep& sweep, std::mt19937_64& r
 Eigen::Vector3d PushDirection(const std::string& direction);
 
 // The base scenario with the trial's push and duration.
-WalkScenario PushScenario(const WalkScenario& base, const PushSweep& sweep,
-                          const PushTrial& trial);
+WalkConfig PushScenario(const WalkConfig& base, const PushSweep& sweep,
+                        const PushTrial& trial);
 
 struct WalkJob {
-  WalkScenario scenario;
+  WalkConfig scenario;
   control::WalkingSettings settings;
 };
 

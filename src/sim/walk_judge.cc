@@ -28,17 +28,17 @@ bool TorsoFallen(const mjData& d) {
   return TorsoFallen(base);
 }
 
-WalkJudge::WalkJudge(const WalkScenario& scenario, const BaseState& start, bool record_velocity,
+WalkJudge::WalkJudge(const WalkConfig& scenario, const BaseState& start, bool record_velocity,
                      double control_dt_s)
     : command_(scenario.command),
-      duration_s_(scenario.duration_s),
-      stop_at_end_s_(scenario.stop_at_end_s),
+      duration_s_(scenario.sim.duration_s),
+      stop_at_end_s_(scenario.sim.stop_at_end_s),
       record_velocity_(record_velocity),
       sample_every_(std::max(1, static_cast<int>(std::lround(kSamplePeriod_s / control_dt_s)))),
       start_xy_m_(start.position_W.head<2>()),
       last_time_s_(start.time_s) {
   if (record_velocity_) {
-    const long ticks = std::lround(scenario.duration_s / control_dt_s);
+    const long ticks = std::lround(scenario.sim.duration_s / control_dt_s);
     samples_.reserve(static_cast<std::size_t>(std::max(0L, ticks / sample_every_ + 2)));
   }
 }

@@ -24,7 +24,7 @@ class WalkJudge final : public LoopPart {
   // `start`: the base before the first tick. `record_velocity`: keep the samples (every 10 ms)
   // the segment means need, room for them reserved here from the scenario's duration and
   // `control_dt_s` (false: an endless interactive run, nothing kept).
-  WalkJudge(const WalkScenario& scenario, const BaseState& start, bool record_velocity,
+  WalkJudge(const WalkConfig& scenario, const BaseState& start, bool record_velocity,
             double control_dt_s);
 
   void AfterTick(const TickContext& tick) override;

@@ -2,7 +2,7 @@
 
 namespace lipwalk::sim {
 
-WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings& settings,
+WalkSummary RunWalk(const WalkConfig& scenario, const control::WalkingSettings& settings,
                     const RunOptions& options) {
   WalkSession session(scenario, settings, options);
   while (!session.done()) session.Tick();

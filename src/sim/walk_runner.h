@@ -15,7 +15,7 @@
 
 namespace lipwalk::sim {
 
-WalkSummary RunWalk(const WalkScenario& scenario, const control::WalkingSettings& settings,
+WalkSummary RunWalk(const WalkConfig& scenario, const control::WalkingSettings& settings,
                     const RunOptions& options);
 
 }  // namespace lipwalk::sim

@@ -48,30 +48,30 @@ class WalkSession::TickHook final : public LoopPart {
   const MujocoRobot* robot_;
 };
 
-WalkSession::WalkSession(const WalkScenario& scenario, const control::WalkingSettings& settings,
+WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSettings& settings,
                          const RunOptions& options)
     : scenario_(scenario),
       settings_(settings),
       options_(options),
       models_(LoadWalkModels(scenario)),
       robot_(models_.world, settings.control_period_s),
-      regulator_rng_(scenario.regulator_seed),
+      regulator_rng_(settings.regulator.seed),
       controller_(models_.controller, settings, regulator_rng_),
       loop_(robot_, controller_, settings.control_period_s),
-      fault_(scenario.fault),
+      fault_(scenario.world.measurement_fault),
       schedule_(scenario, &robot_),
       judge_(scenario, robot_.base_state(), !options.endless, settings.control_period_s),
-      console_(settings.envelope, judge_, scenario.duration_s, options.progress),
-      total_ticks_(std::lround(scenario.duration_s / robot_.control_dt_s())) {
-  const SensorNoise& noise = scenario.noise;
+      console_(settings.envelope, judge_, scenario.sim.duration_s, options.progress),
+      total_ticks_(std::lround(scenario.sim.duration_s / robot_.control_dt_s())) {
+  const SensorNoise& noise = scenario.world.sensor_noise;
   robot_.SetNoise(MujocoRobot::Noise{noise.encoder_rad, noise.encoder_velocity_radps,
                                      noise.imu_tilt_rad, noise.gyro_radps},
-                  scenario.seed);
-  robot_.SetActuationDelay(scenario.actuation_delay_ticks);
+                  scenario.sim.seed);
+  robot_.SetActuationDelay(scenario.world.actuation_delay_ticks);
   if (!options.out_dir.empty()) {
     PrepareOutputDir(options.out_dir);
     log_ = std::make_unique<WalkLog>(std::filesystem::path(options.out_dir) / "log.csv",
-                                     models_.controller, scenario.log_rate_hz,
+                                     models_.controller, scenario.sim.log_rate_hz,
                                      robot_.control_dt_s());
   }
   if (options.on_tick) hook_ = std::make_unique<TickHook>(options, robot_);

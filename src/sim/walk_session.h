@@ -42,7 +42,7 @@ class WalkSession {
   // Loads the models, builds the robot and the controller; with options.out_dir, creates the
   // folder, removes an old log.csv / summary.json and starts log.csv.partial. Throws
   // InputError / RunError.
-  WalkSession(const WalkScenario& scenario, const control::WalkingSettings& settings,
+  WalkSession(const WalkConfig& scenario, const control::WalkingSettings& settings,
               const RunOptions& options);
   WalkSession(const WalkSession&) = delete;
   WalkSession& operator=(const WalkSession&) = delete;
@@ -66,7 +66,7 @@ class WalkSession {
  private:
   class TickHook;
 
-  WalkScenario scenario_;
+  WalkConfig scenario_;
   control::WalkingSettings settings_;
   RunOptions options_;
   WalkModels models_;

@@ -27,20 +27,20 @@ void ApplyFriction(double friction, int terrain_geom, robot::RobotModel* world) 
   for (int geom : ground) m.geom_friction[3 * geom] = friction;
 }
 
-void ApplyPayload(const WorldMismatch& mismatch, robot::RobotModel* world) {
-  if (mismatch.torso_payload_kg == 0.0 && mismatch.torso_com_offset_m.isZero()) return;
+void ApplyPayload(const Payload& payload, robot::RobotModel* world) {
+  if (!payload.any()) return;
   mjModel& m = world->mutable_mj();
   const int torso = world->torso_body();
   const double mass = m.body_mass[torso];
-  const double new_mass = mass + mismatch.torso_payload_kg;
+  const double new_mass = mass + payload.mass_kg;
   if (!(new_mass > 0.0)) {
-    throw InputError("payload " + std::to_string(mismatch.torso_payload_kg) +
+    throw InputError("world.payload.mass_kg: " + std::to_string(payload.mass_kg) +
                      " kg leaves the torso without mass");
   }
   m.body_mass[torso] = new_mass;
   for (int i = 0; i < 3; ++i) {
     m.body_inertia[3 * torso + i] *= new_mass / mass;
-    m.body_ipos[3 * torso + i] += mismatch.torso_com_offset_m(i);
+    m.body_ipos[3 * torso + i] += payload.com_offset_m[static_cast<std::size_t>(i)];
   }
   // Subtree masses and the other constants derived from the masses.
   robot::RobotData scratch(*world);
@@ -57,14 +57,14 @@ class TerrainHeights {
         ry_(m.hfield_size[4 * field_ + 1]),
         x0_(m.geom_pos[3 * terrain_geom + 0]),
         y0_(m.geom_pos[3 * terrain_geom + 1]),
-        cell_(std::max(terrain.bump_cell_m, 1e-3)),
+        cell_(std::max(terrain.cell_m, 1e-3)),
         cells_x_(static_cast<int>(std::ceil(2.0 * rx_ / cell_)) + 1),
         cells_y_(static_cast<int>(std::ceil(2.0 * ry_ / cell_)) + 1),
         slope_(std::tan(terrain.slope_deg * M_PI / 180.0)) {
-    if (terrain.kind != TerrainKind::kRough) return;
-    // Rough: one height per square cell, drawn row by row in a fixed order (seeded).
+    if (terrain.kind != TerrainKind::kBumps) return;
+    // Bumps: one height per square cell, drawn row by row in a fixed order (seeded).
     std::mt19937_64 rng(seed);
-    std::uniform_real_distribution<double> bump(0.0, terrain.bump_height_m);
+    std::uniform_real_distribution<double> bump(0.0, terrain.height_m);
     cell_height_.resize(static_cast<std::size_t>(cells_x_) * cells_y_);
     for (double& h : cell_height_) h = bump(rng);
   }
@@ -81,7 +81,12 @@ class TerrainHeights {
   double HeightAt(double x, double y) const {
     // Flat (a terrain scene walked without terrain): no cell heights were drawn.
     if (terrain_.kind == TerrainKind::kFlat || x < terrain_.start_x_m) return 0.0;
-    if (terrain_.kind == TerrainKind::kSlope) return (x - terrain_.start_x_m) * slope_;
+    switch (terrain_.kind) {
+      case TerrainKind::kSlope: return (x - terrain_.start_x_m) * slope_;
+      case TerrainKind::kCrossSlope: return y * slope_;
+      case TerrainKind::kStep: return terrain_.height_m;
+      default: break;  // bumps
+    }
     const int cx = std::clamp(static_cast<int>((x - (x0_ - rx_)) / cell_), 0, cells_x_ - 1);
     const int cy = std::clamp(static_cast<int>((y - (y0_ - ry_)) / cell_), 0, cells_y_ - 1);
     return cell_height_[static_cast<std::size_t>(cy) * cells_x_ + cx];
@@ -97,14 +102,15 @@ class TerrainHeights {
   std::vector<double> cell_height_;
 };
 
-void FillTerrain(const WalkScenario& scenario, int terrain_geom, robot::RobotModel* world) {
+void FillTerrain(const WalkConfig& scenario, int terrain_geom, robot::RobotModel* world) {
+  const Terrain& terrain = scenario.world.terrain;
   mjModel& m = world->mutable_mj();
   if (terrain_geom < 0 || m.geom_type[terrain_geom] != mjGEOM_HFIELD) {
     throw InputError("model file '" + world->path() +
-                     "': sloped or rough terrain needs a height field geom named 'terrain' "
-                     "(use models/scene_terrain.xml)");
+                     "': world.terrain.kind " + config::ToString(terrain.kind) +
+                     " needs a height field geom named 'terrain' (use models/scene_terrain.xml)");
   }
-  const TerrainHeights heights(m, terrain_geom, scenario.terrain, scenario.seed);
+  const TerrainHeights heights(m, terrain_geom, terrain, scenario.sim.seed);
   const int field = heights.field();
   const int rows = m.hfield_nrow[field];
   const int cols = m.hfield_ncol[field];
@@ -114,7 +120,9 @@ void FillTerrain(const WalkScenario& scenario, int terrain_geom, robot::RobotMod
   for (int r = 0; r < rows; ++r) {
     for (int c = 0; c < cols; ++c) {
       const double height = heights.HeightAt(heights.x(m, c), heights.y(m, r));
-      // World height z0 + data * elevation; beyond the field's range the ground stays level.
+      // World height z0 + data * elevation. The field spans heights far beyond the terrains'
+      // ranges (scene_terrain.xml: [-1.5, 1.5] m), so downhill and a step down are represented;
+      // beyond that range the ground would stay level.
       const double normalized = std::clamp((height - z0) / elevation, 0.0, 1.0);
       data[r * cols + c] = static_cast<float>(normalized);
     }
@@ -123,17 +131,17 @@ void FillTerrain(const WalkScenario& scenario, int terrain_geom, robot::RobotMod
 
 }  // namespace
 
-void ApplyWorld(const WalkScenario& scenario, robot::RobotModel* world) {
+void ApplyWorld(const WalkConfig& scenario, robot::RobotModel* world) {
   const int terrain_geom = mj_name2id(&world->mj(), mjOBJ_GEOM, "terrain");
-  ApplyFriction(scenario.friction, terrain_geom, world);
-  ApplyPayload(scenario.mismatch, world);
-  if (scenario.terrain.kind == TerrainKind::kFlat && terrain_geom < 0) return;  // the floor
+  ApplyFriction(scenario.world.friction, terrain_geom, world);
+  ApplyPayload(scenario.world.payload, world);
+  if (scenario.world.terrain.kind == TerrainKind::kFlat && terrain_geom < 0) return;  // the floor
   FillTerrain(scenario, terrain_geom, world);
 }
 
-WalkModels LoadWalkModels(const WalkScenario& scenario) {
+WalkModels LoadWalkModels(const WalkConfig& scenario) {
   const std::string path =
-      scenario.model_path.empty() ? robot::RobotModel::DefaultScenePath() : scenario.model_path;
+      scenario.sim.model.empty() ? robot::RobotModel::DefaultScenePath() : scenario.sim.model;
   std::unique_lock<std::mutex> load_lock(ModelLoadMutex());
   WalkModels models{robot::RobotModel::Load(path), robot::RobotModel::Load(path)};
   load_lock.unlock();

@@ -121,7 +121,7 @@ INSTANTIATE_TEST_SUITE_P(
     Walk, ExitCodeTest,
     ::testing::Values(
         ExitCase{"Success", "walk --quiet --duration 1 --out {tmp}/out", kOk, "\"fell\": false"},
-        ExitCase{"Fell", "walk --quiet --duration 3 --set sim.friction=0.05 --out {tmp}/out",
+        ExitCase{"Fell", "walk --quiet --duration 3 --set world.friction=0.05 --out {tmp}/out",
                  kFell, "\"fell\": true"},
         ExitCase{"BadFlag", "walk --bogus", kBadInput, "walk: The following argument was not "
                                                        "expected: --bogus"},
@@ -144,7 +144,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "video --quiet --duration 0.5 --width 320 --height 180 --out {tmp}/v", kOk,
                  "walk.mp4", Needs::kDisplay},
         ExitCase{"Fell",
-                 "video --quiet --duration 2 --set sim.friction=0.05 --width 320 --height 180 "
+                 "video --quiet --duration 2 --set world.friction=0.05 --width 320 --height 180 "
                  "--out {tmp}/v",
                  kFell, "\"fell\": true", Needs::kDisplay},
         ExitCase{"BadFlag", "video --fps 0", kBadInput, "--fps"},
@@ -207,7 +207,7 @@ INSTANTIATE_TEST_SUITE_P(
                  "", Needs::kPlotting},
         ExitCase{"Fell",
                  "experiment paper-velocity --quiet --set sim.duration_s=3 "
-                 "--set sim.friction=0.05 --out {tmp}/e",
+                 "--set world.friction=0.05 --out {tmp}/e",
                  kFell, "", Needs::kPlotting},
         ExitCase{"BadFlag", "experiment paper-velocity --threads 3", kBadInput, "--threads"},
         ExitCase{"BadOverride", "experiment paper-velocity --quiet --set nope=1 --out {tmp}/e",

@@ -231,6 +231,55 @@ TEST(WalkConfigKeys, EachKeyIsComparedAndRoundTrips) {
   EXPECT_EQ(everything.footstep.velocity_source, control::VelocitySource::kComVelocity);
 }
 
+// Each bounded key (numbers, integers, number lists) rejects a value just beyond its upper bound,
+// naming the key; derived from the key's allowed values, so new keys are covered.
+TEST(WalkConfigKeys, EachBoundedKeyIsRangeChecked) {
+  int checked = 0;
+  std::set<std::string> world_keys;
+  for (const KeyInfo& key : WalkConfigKeys()) {
+    SCOPED_TRACE(key.path);
+    double lo = 0.0;
+    double hi = 0.0;
+    long long lo_int = 0;
+    long long hi_int = 0;
+    int count = 0;
+    std::string beyond;
+    if (std::sscanf(key.allowed.c_str(), "integer in [%lld, %lld]", &lo_int, &hi_int) == 2) {
+      beyond = std::to_string(hi_int + 1);
+    } else if (std::sscanf(key.allowed.c_str(), "%d numbers, each in [%lf, %lf]", &count, &lo,
+                           &hi) == 3) {
+      beyond = "[";
+      for (int i = 0; i < count; ++i) beyond += (i ? ", " : "") + std::to_string(hi + 1.0);
+      beyond += "]";
+    } else if ((key.allowed[0] == '[' || key.allowed[0] == '(') &&
+               std::sscanf(key.allowed.c_str() + 1, "%lf, %lf", &lo, &hi) == 2) {
+      beyond = std::to_string(hi + std::max(1.0, std::abs(hi)));
+    } else {
+      continue;
+    }
+    WalkConfig config;
+    try {
+      ApplyOverride(config, key.path + "=" + beyond, "--set");
+      ADD_FAILURE() << key.path << "=" << beyond << " was accepted";
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(key.path), std::string::npos) << error.what();
+    }
+    EXPECT_EQ(config, WalkConfig{});
+    ++checked;
+    if (StartsWith(key.path, "world.")) world_keys.insert(key.path);
+  }
+  EXPECT_GT(checked, 50);
+  for (const char* path :
+       {"world.friction", "world.terrain.slope_deg", "world.terrain.height_m",
+        "world.terrain.cell_m", "world.terrain.start_x_m", "world.payload.mass_kg",
+        "world.payload.com_offset_m", "world.sensor_noise.encoder_rad",
+        "world.sensor_noise.encoder_velocity_radps", "world.sensor_noise.imu_tilt_rad",
+        "world.sensor_noise.gyro_radps", "world.actuation_delay_ticks",
+        "world.measurement_fault.t_s", "world.measurement_fault.ticks"}) {
+    EXPECT_EQ(world_keys.count(path), 1u) << path;
+  }
+}
+
 TEST(RoundTrip, DefaultsAndDemo) {
   EXPECT_EQ(RoundTrip(WalkConfig{}), WalkConfig{});
   EXPECT_EQ(RoundTrip(DemoConfig()), DemoConfig());
@@ -296,7 +345,7 @@ const BadInput kBadInputs[] = {
       "the keys of gait are: step_time_s, step_width_m, com_height_m"}},
     {"UnknownTopLevelKey", "sim: {}\ngati:\n  step_time_s: 0.3\n",
      {"bad.yaml:2:1: ", "gati: unknown key", "did you mean gait?",
-      "the top-level keys are: sim, command, disturbances, control_period_s, envelope, gait, footstep, regulator, ik, pd"}},
+      "the top-level keys are: sim, command, disturbances, world, control_period_s, envelope, gait, footstep, regulator, ik, pd"}},
     {"UnknownKeyFarFromAny", "sim: {speed_of_light: 3}\n",
      {"sim.speed_of_light: unknown key; the keys of sim are: duration_s, seed"}},
     {"UnknownKeyInListItem", "command:\n  - {t_s: 0, vx: 0.1}\n",
@@ -325,7 +374,21 @@ const BadInput kBadInputs[] = {
     {"OpenBound", "sim: {duration_s: 0}\n", {"sim.duration_s: 0 is out of range (0, 3600]"}},
     {"NotANumberValue", "sim: {duration_s: .nan}\n", {"sim.duration_s: .nan is out of range"}},
     {"Infinite", "gait: {stand_s: -.inf}\n", {"gait.stand_s: -.inf is out of range [0, 10]"}},
-    {"Unrepresentable", "sim: {friction: 1e999}\n", {"sim.friction: 1e999 is too large"}},
+    {"Unrepresentable", "world: {friction: 1e999}\n", {"world.friction: 1e999 is too large"}},
+    {"FrictionMovedToWorld", "sim: {friction: 0.5}\n", {"bad.yaml:1:7: ", "sim.friction: unknown key"}},
+    {"UnknownTerrain", "world:\n  terrain: {kind: stairs}\n",
+     {"bad.yaml:2:", "world.terrain.kind: unknown value \"stairs\"; allowed: flat, slope, "
+                     "cross_slope, step, bumps"}},
+    {"SlopeTooSteep", "world: {terrain: {kind: slope, slope_deg: 30}}\n",
+     {"world.terrain.slope_deg: 30 is out of range [-20, 20]"}},
+    {"NegativeBumps", "world: {terrain: {kind: bumps, height_m: -0.01}}\n",
+     {"world.terrain.height_m: ", "bumps need height_m >= 0"}},
+    {"PayloadOffsetLength", "world: {payload: {com_offset_m: [0, 0]}}\n",
+     {"world.payload.com_offset_m: expected a list of 3 numbers, got a list of 2"}},
+    {"NegativeNoise", "world:\n  sensor_noise: {gyro_radps: -0.1}\n",
+     {"bad.yaml:2:", "world.sensor_noise.gyro_radps: -0.1 is out of range [0, 1]"}},
+    {"DelayNotAnInteger", "world: {actuation_delay_ticks: 1.5}\n",
+     {"world.actuation_delay_ticks: "}},
     {"SectionNotAMapping", "gait: 3\n",
      {"bad.yaml:1:7: ", "gait: expected a mapping with the keys step_time_s", "got \"3\""}},
     {"TopLevelNotAMapping", "- a\n- b\n",

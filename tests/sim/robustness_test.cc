@@ -17,6 +17,7 @@
 #include "common/error.h"
 #include "sim/mujoco_robot.h"
 #include "sim/walk_runner.h"
+#include "sim/world.h"
 #include "common/data_dir.h"
 
 namespace lipwalk::sim {
@@ -27,9 +28,9 @@ using testing::TempDir;
 
 // As the push experiment walks: the command from the start (the controller stands 1 s, steps in
 // place 2 s, then ramps to it at 0.5 m/s^2).
-WalkScenario Walk(double vx_mps, double duration_s) {
-  WalkScenario scenario;
-  scenario.duration_s = duration_s;
+WalkConfig Walk(double vx_mps, double duration_s) {
+  WalkConfig scenario;
+  scenario.sim.duration_s = duration_s;
   scenario.command = {CommandSegment{0.0, vx_mps, 0.0, 0.0}};
   return scenario;
 }
@@ -59,10 +60,10 @@ TEST(RobustnessTest, PayloadChangesTheWorldOnly) {
   const std::string path = robot::RobotModel::DefaultScenePath();
   robot::RobotModel world = robot::RobotModel::Load(path);
   const robot::RobotModel controller = robot::RobotModel::Load(path);
-  WalkScenario scenario;
-  scenario.mismatch.torso_payload_kg = 10.0;
-  scenario.mismatch.torso_com_offset_m = Eigen::Vector3d(0.03, 0.0, 0.0);
-  scenario.friction = 0.5;
+  WalkConfig scenario;
+  scenario.world.payload.mass_kg = 10.0;
+  scenario.world.payload.com_offset_m = {0.03, 0.0, 0.0};
+  scenario.world.friction = 0.5;
   ApplyWorld(scenario, &world);
   const int torso = world.torso_body();
   EXPECT_NEAR(world.mj().body_mass[torso], controller.mj().body_mass[torso] + 10.0, 1e-12);
@@ -76,8 +77,8 @@ TEST(RobustnessTest, PayloadChangesTheWorldOnly) {
 }
 
 TEST(RobustnessTest, SensorNoiseIsSeeded) {
-  WalkScenario scenario = Walk(0.1, 2.5);
-  scenario.noise = SensorNoise{1e-3, 1e-2, 5e-3, 1e-2};
+  WalkConfig scenario = Walk(0.1, 2.5);
+  scenario.world.sensor_noise = SensorNoise{1e-3, 1e-2, 5e-3, 1e-2};
   const std::filesystem::path a = TempDir("noise_a"), b = TempDir("noise_b"),
                               c = TempDir("noise_c");
   RunOptions options;
@@ -85,7 +86,7 @@ TEST(RobustnessTest, SensorNoiseIsSeeded) {
   RunWalk(scenario, {}, options);
   options.out_dir = b.string();
   RunWalk(scenario, {}, options);
-  scenario.seed = 2;
+  scenario.sim.seed = 2;
   options.out_dir = c.string();
   RunWalk(scenario, {}, options);
   const std::string log_a = ReadFile(a / "log.csv");
@@ -96,8 +97,8 @@ TEST(RobustnessTest, SensorNoiseIsSeeded) {
 }
 
 TEST(RobustnessTest, ShortInvalidMeasurementBurstIsHeldAndCounted) {
-  WalkScenario scenario = Walk(0.1, 5.0);
-  scenario.fault = MeasurementFault{4.0, control::kMaxConsecutiveInvalidMeasurements - 1};
+  WalkConfig scenario = Walk(0.1, 5.0);
+  scenario.world.measurement_fault = MeasurementFault{4.0, control::kMaxConsecutiveInvalidMeasurements - 1};
   const WalkSummary summary = RunWalk(scenario, {}, {});
   EXPECT_EQ(summary.counters.invalid_measurements, control::kMaxConsecutiveInvalidMeasurements - 1);
   EXPECT_FALSE(summary.fault_stop);
@@ -106,8 +107,8 @@ TEST(RobustnessTest, ShortInvalidMeasurementBurstIsHeldAndCounted) {
 }
 
 TEST(RobustnessTest, PersistentInvalidMeasurementsEndInDampingWithoutCrash) {
-  WalkScenario scenario = Walk(0.1, 6.0);
-  scenario.fault = MeasurementFault{4.0, 200};
+  WalkConfig scenario = Walk(0.1, 6.0);
+  scenario.world.measurement_fault = MeasurementFault{4.0, 200};
   const WalkSummary summary = RunWalk(scenario, {}, {});
   EXPECT_TRUE(summary.fault_stop);
   EXPECT_TRUE(summary.counters.invalid_measurement_fault);
@@ -140,7 +141,7 @@ TEST(RobustnessTest, ActuationLatencyDelaysTorquesByExactlyNTicks) {
 
 TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
   const control::CommandEnvelope envelope;
-  WalkScenario scenario = Walk(envelope.max_forward_mps + 0.5, 4.5);
+  WalkConfig scenario = Walk(envelope.max_forward_mps + 0.5, 4.5);
   scenario.command.front().vy_mps = -(envelope.max_lateral_mps + 0.3);
   const WalkSummary summary = RunWalk(scenario, {}, {});
   EXPECT_FALSE(summary.fell);
@@ -152,33 +153,130 @@ TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
   EXPECT_NE(json.find("\"tick_overruns\""), std::string::npos);
 }
 
+// The world height of the terrain scene's height field at its sample nearest (x, y).
+double FieldHeightAt(const robot::RobotModel& model, double x, double y) {
+  const mjModel& m = model.mj();
+  const int geom = mj_name2id(&m, mjOBJ_GEOM, "terrain");
+  const int f = m.geom_dataid[geom];
+  const int cols = m.hfield_ncol[f], rows = m.hfield_nrow[f];
+  const double* size = m.hfield_size + 4 * f;
+  const int c = static_cast<int>(std::lround((x - m.geom_pos[3 * geom] + size[0]) /
+                                             (2 * size[0]) * (cols - 1)));
+  const int r = static_cast<int>(std::lround((y - m.geom_pos[3 * geom + 1] + size[1]) /
+                                             (2 * size[1]) * (rows - 1)));
+  return m.geom_pos[3 * geom + 2] + size[2] * m.hfield_data[m.hfield_adr[f] + r * cols + c];
+}
+
+robot::RobotModel TerrainWorld(const WalkConfig& config) {
+  robot::RobotModel world =
+      robot::RobotModel::Load((DataDir() / "models" / "scene_terrain.xml").string());
+  ApplyWorld(config, &world);
+  return world;
+}
+
+TEST(RobustnessTest, TerrainFieldFollowsTheCrossSlopeAndTheStep) {
+  WalkConfig config;
+  config.world.terrain.kind = TerrainKind::kCrossSlope;
+  config.world.terrain.slope_deg = 5.0;
+  config.world.terrain.start_x_m = 1.0;
+  const robot::RobotModel cross = TerrainWorld(config);
+  const double grade = std::tan(5.0 * M_PI / 180.0);
+  EXPECT_NEAR(FieldHeightAt(cross, 0.5, 1.0), 0.0, 1e-6);  // the flat start area
+  for (double y : {-1.0, -0.3, 0.0, 0.4, 1.2}) {
+    // Sampled on the field's 2 cm grid: the height is that of the nearest sample's y.
+    EXPECT_NEAR(FieldHeightAt(cross, 3.0, y), y * grade, 0.01 * grade + 1e-5) << "y " << y;
+    EXPECT_NEAR(FieldHeightAt(cross, 3.0, y), FieldHeightAt(cross, 6.0, y), 1e-6);  // along x
+  }
+  for (double step_m : {0.05, -0.05}) {  // up, then down (below the start area)
+    config.world.terrain = {};
+    config.world.terrain.kind = TerrainKind::kStep;
+    config.world.terrain.height_m = step_m;
+    config.world.terrain.start_x_m = 1.5;
+    const robot::RobotModel step = TerrainWorld(config);
+    EXPECT_NEAR(FieldHeightAt(step, 1.4, 0.0), 0.0, 1e-6) << step_m;
+    EXPECT_NEAR(FieldHeightAt(step, 1.6, 0.3), step_m, 1e-5) << step_m;
+    EXPECT_NEAR(FieldHeightAt(step, 8.0, -0.7), step_m, 1e-5) << step_m;
+  }
+  // A long downhill stays inside the field's elevation range (not clamped level).
+  config.world.terrain = {};
+  config.world.terrain.kind = TerrainKind::kSlope;
+  config.world.terrain.slope_deg = -10.0;
+  const robot::RobotModel downhill = TerrainWorld(config);
+  EXPECT_NEAR(FieldHeightAt(downhill, 8.0, 0.0), -7.0 * std::tan(10.0 * M_PI / 180.0), 1e-4);
+}
+
+TEST(RobustnessTest, BumpsAreSeededBySimSeed) {
+  WalkConfig config;
+  config.world.terrain.kind = TerrainKind::kBumps;
+  config.world.terrain.height_m = 0.01;
+  config.world.terrain.cell_m = 0.2;
+  const robot::RobotModel a = TerrainWorld(config);
+  const robot::RobotModel again = TerrainWorld(config);
+  config.sim.seed = 5;
+  const robot::RobotModel other = TerrainWorld(config);
+  bool differ = false;
+  double max_height = 0.0;
+  for (double x = 1.05; x < 5.0; x += 0.2) {
+    const double h = FieldHeightAt(a, x, 0.05);
+    EXPECT_EQ(h, FieldHeightAt(again, x, 0.05));
+    // One height per cell: the sample 5 cm further along x, in the same cell, has the same one.
+    EXPECT_EQ(h, FieldHeightAt(a, x + 0.05, 0.05));
+    EXPECT_GE(h, -1e-6);
+    EXPECT_LE(h, 0.01 + 1e-6);
+    max_height = std::max(max_height, h);
+    differ = differ || std::abs(h - FieldHeightAt(other, x, 0.05)) > 1e-4;
+  }
+  EXPECT_GT(max_height, 0.005);
+  EXPECT_TRUE(differ);
+  EXPECT_NEAR(FieldHeightAt(a, 0.9, 0.05), 0.0, 1e-6);  // before start_x_m
+}
+
+// A configuration file with a world section runs as it is: the simulation reads the world from
+// the configuration (here a terrain scene, a step down, a payload, noise and latency at once).
+TEST(RobustnessTest, AConfigWithAWorldSectionWalks) {
+  const std::string yaml =
+      "sim: {duration_s: 3.0, model: '" + (DataDir() / "models" / "scene_terrain.xml").string() +
+      "'}\n"
+      "command: [{t_s: 0, vx_mps: 0.1}]\n"
+      "world:\n"
+      "  friction: 0.8\n"
+      "  terrain: {kind: step, height_m: -0.01, start_x_m: 0.5}\n"
+      "  payload: {mass_kg: 2.0, com_offset_m: [0.01, 0, 0]}\n"
+      "  sensor_noise: {encoder_rad: 1e-4, encoder_velocity_radps: 1e-3, imu_tilt_rad: 1e-4, "
+      "gyro_radps: 1e-3}\n"
+      "  actuation_delay_ticks: 1\n";
+  const WalkConfig config = config::ParseWalkConfig(yaml, "world.yaml");
+  EXPECT_EQ(config.world.terrain.kind, TerrainKind::kStep);
+  EXPECT_EQ(config.world.payload.com_offset_m[0], 0.01);
+  const WalkSummary summary = RunWalk(config, config, {});
+  EXPECT_FALSE(summary.fell);
+  EXPECT_NEAR(summary.duration_s, 3.0, 2e-3);
+  // The world applied: the world model differs from the controller's.
+  const WalkModels models = LoadWalkModels(config);
+  const int torso = models.world.torso_body();
+  EXPECT_NEAR(models.world.mj().body_mass[torso] - models.controller.mj().body_mass[torso], 2.0,
+              1e-9);
+  EXPECT_EQ(models.world.mj().geom_friction[3 * models.world.floor_geom()], 0.8);
+}
+
 TEST(RobustnessTest, TerrainFieldFollowsTheSlopeAndTheSeed) {
   const std::string path = (DataDir() / "models" / "scene_terrain.xml").string();
   auto height_at = [](const robot::RobotModel& model, double x, double y) {
-    const mjModel& m = model.mj();
-    const int geom = mj_name2id(&m, mjOBJ_GEOM, "terrain");
-    const int f = m.geom_dataid[geom];
-    const int cols = m.hfield_ncol[f], rows = m.hfield_nrow[f];
-    const double* size = m.hfield_size + 4 * f;
-    const int c = static_cast<int>(std::lround((x - m.geom_pos[3 * geom] + size[0]) /
-                                               (2 * size[0]) * (cols - 1)));
-    const int r = static_cast<int>(std::lround((y - m.geom_pos[3 * geom + 1] + size[1]) /
-                                               (2 * size[1]) * (rows - 1)));
-    return m.geom_pos[3 * geom + 2] + size[2] * m.hfield_data[m.hfield_adr[f] + r * cols + c];
+    return FieldHeightAt(model, x, y);
   };
-  WalkScenario scenario;
-  scenario.terrain.kind = TerrainKind::kSlope;
-  scenario.terrain.slope_deg = -10.0;
+  WalkConfig scenario;
+  scenario.world.terrain.kind = TerrainKind::kSlope;
+  scenario.world.terrain.slope_deg = -10.0;
   robot::RobotModel slope = robot::RobotModel::Load(path);
   ApplyWorld(scenario, &slope);
   EXPECT_NEAR(height_at(slope, 0.0, 0.0), 0.0, 1e-6);
   EXPECT_NEAR(height_at(slope, 3.0, 0.5), -2.0 * std::tan(10.0 * M_PI / 180.0), 1e-5);
 
-  scenario.terrain.kind = TerrainKind::kRough;
+  scenario.world.terrain.kind = TerrainKind::kBumps;
   robot::RobotModel rough_a = robot::RobotModel::Load(path);
   robot::RobotModel rough_b = robot::RobotModel::Load(path);
   ApplyWorld(scenario, &rough_a);
-  scenario.seed = 99;
+  scenario.sim.seed = 99;
   ApplyWorld(scenario, &rough_b);
   double max_height = 0.0;
   bool differ = false;

@@ -39,8 +39,8 @@ TEST(WalkLogTest, ColumnNamesAreUnique) {
 }
 
 TEST(WalkLogTest, HeaderAndRowsFollowTheTable) {
-  WalkScenario scenario;
-  scenario.duration_s = 0.2;
+  WalkConfig scenario;
+  scenario.sim.duration_s = 0.2;
   const std::filesystem::path dir = testing::TempDir("log_schema");
   RunOptions options;
   options.out_dir = dir.string();

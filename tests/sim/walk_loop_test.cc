@@ -110,10 +110,10 @@ TEST(WalkLoopTest, TheBackendsPeriodIsTheControllers) {
 
 TEST(WalkSessionTest, TicksAllocateNothingOnceWalking) {
   if (!HeapCounter::Available()) GTEST_SKIP() << "malloc is not counted under a sanitizer";
-  WalkScenario scenario;
-  scenario.duration_s = 6.0;
+  WalkConfig scenario;
+  scenario.sim.duration_s = 6.0;
   scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0}, CommandSegment{3.0, 0.2, 0.0, 0.0}};
-  scenario.disturbances = {Disturbance{4.0, Eigen::Vector3d(50.0, 0.0, 0.0), 0.1}};
+  scenario.disturbances = {Disturbance{4.0, {50.0, 0.0, 0.0}, 0.1}};
   const std::filesystem::path dir = testing::TempDir("session_heap");
   RunOptions options;
   options.out_dir = dir.string();

@@ -21,9 +21,9 @@ using testing::ReadLogColumns;
 using testing::TempDir;
 using testing::Unwrapped;
 
-WalkScenario Scenario(double duration_s, double vx_mps, double vy_mps) {
-  WalkScenario scenario;
-  scenario.duration_s = duration_s;
+WalkConfig Scenario(double duration_s, double vx_mps, double vy_mps) {
+  WalkConfig scenario;
+  scenario.sim.duration_s = duration_s;
   // The controller stands 1 s and steps in place 2 s before the command applies.
   scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0},
                       CommandSegment{3.0, vx_mps, vy_mps, 0.0}};
@@ -31,7 +31,7 @@ WalkScenario Scenario(double duration_s, double vx_mps, double vy_mps) {
 }
 
 // A walk with its outputs written to `dir`.
-WalkSummary RunWritingTo(const WalkScenario& scenario, const std::filesystem::path& dir) {
+WalkSummary RunWritingTo(const WalkConfig& scenario, const std::filesystem::path& dir) {
   RunOptions options;
   options.out_dir = dir.string();
   return RunWalk(scenario, {}, options);
@@ -46,7 +46,7 @@ TEST(WalkRunnerTest, StepsInPlaceWithoutFallingOrDrifting) {
 
 // Walks the scenario without a fall, its last segment's mean velocity within 0.05 m/s of the
 // command.
-void ExpectWalksTheCommand(const WalkScenario& scenario,
+void ExpectWalksTheCommand(const WalkConfig& scenario,
                            const control::WalkingSettings& settings = {}) {
   const WalkSummary summary = RunWalk(scenario, settings, {});
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
@@ -100,9 +100,9 @@ TEST(WalkRunnerTest, WritesCompleteOutputsWithTheRequiredColumns) {
 }
 
 TEST(WalkRunnerTest, AFallIsDetectedAndTheRunStopsInDampingMode) {
-  WalkScenario scenario = Scenario(10.0, 0.0, 0.0);
+  WalkConfig scenario = Scenario(10.0, 0.0, 0.0);
   // A 1 s shove of 600 N sideways: no controller catches that.
-  scenario.disturbances.push_back(Disturbance{2.0, Eigen::Vector3d(0.0, 600.0, 0.0), 1.0});
+  scenario.disturbances.push_back(Disturbance{2.0, {0.0, 600.0, 0.0}, 1.0});
   const WalkSummary summary = RunWalk(scenario, {}, {});
   ASSERT_TRUE(summary.fell);
   EXPECT_GT(summary.fall_time_s, 2.0);
@@ -113,8 +113,8 @@ TEST(WalkRunnerTest, AFallIsDetectedAndTheRunStopsInDampingMode) {
 }
 
 TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
-  WalkScenario scenario = Scenario(14.0, 0.2, 0.0);
-  scenario.stop_at_end_s = 5.0;  // walk 6 s at 0.2 m/s, then stop
+  WalkConfig scenario = Scenario(14.0, 0.2, 0.0);
+  scenario.sim.stop_at_end_s = 5.0;  // walk 6 s at 0.2 m/s, then stop
   const std::filesystem::path dir = TempDir("stop");
   const WalkSummary summary = RunWritingTo(scenario, dir);
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
@@ -122,7 +122,7 @@ TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
   // Stepping in place over the last two seconds: the base stays within 10 cm.
   const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_x", "base_y"});
   const std::vector<double>& t = log.at("t");
-  const std::size_t first = std::lower_bound(t.begin(), t.end(), scenario.duration_s - 2.0) -
+  const std::size_t first = std::lower_bound(t.begin(), t.end(), scenario.sim.duration_s - 2.0) -
                             t.begin();
   ASSERT_GT(t.size() - first, 50u);
   const std::size_t last = t.size() - 1;
@@ -135,7 +135,7 @@ TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
 // Issue acceptance, shortened: 0.3 rad/s at 0.3 m/s turns the heading by the integral of the
 // command (within 10 %), without a fall.
 TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
-  WalkScenario scenario = Scenario(13.0, 0.3, 0.0);
+  WalkConfig scenario = Scenario(13.0, 0.3, 0.0);
   scenario.command.back().yaw_rate_radps = 0.3;
   const std::filesystem::path dir = TempDir("turn");
   const WalkSummary summary = RunWritingTo(scenario, dir);
@@ -146,7 +146,7 @@ TEST(WalkRunnerTest, TurnsAtTheCommandedYawRate) {
   const std::vector<double> yaw = Unwrapped(log.at("base_yaw"));
   const std::size_t start = std::lower_bound(t.begin(), t.end(), 3.0) - t.begin();
   ASSERT_LT(start, t.size());
-  const double commanded = 0.3 * (scenario.duration_s - 3.0);
+  const double commanded = 0.3 * (scenario.sim.duration_s - 3.0);
   EXPECT_NEAR(yaw.back() - yaw[start], commanded, 0.1 * commanded);
   std::filesystem::remove_all(dir);
 }
@@ -221,7 +221,7 @@ class EnvelopeTest : public ::testing::TestWithParam<EnvelopeCase> {};
 
 TEST_P(EnvelopeTest, WalksTheCommand) {
   const EnvelopeCase& c = GetParam();
-  WalkScenario scenario = Scenario(17.0, c.vx_mps, c.vy_mps);
+  WalkConfig scenario = Scenario(17.0, c.vx_mps, c.vy_mps);
   scenario.command.back().yaw_rate_radps = c.yaw_rate_radps;
   const WalkSummary summary = RunWalk(scenario, {}, {});
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s;
