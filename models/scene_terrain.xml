@@ -1,6 +1,6 @@
 <!-- The world for terrain experiments: the Digit-like robot on a height field whose heights are
-     filled in code (sim::ApplyWorld, from WalkScenario::terrain: a slope or seeded bumps after a
-     flat start area; TerrainKind::kFlat fills it level at z = 0).
+     filled in code (sim::ApplyWorld, from the configuration's world.terrain: a slope, a cross
+     slope, a step or seeded bumps after a flat start area; kind flat fills it level at z = 0).
      The field spans x in [-2, 12] m, y in [-2, 2] m on a 2 cm grid, heights in [-1.5, 1.5] m
      (normalized data 0.5 is z = 0). The plane "floor" lies below it (the runner needs a floor
      geom; it only catches a robot that leaves the field). -->

@@ -6,7 +6,6 @@
 // with the paper's number beside ours. DIR/experiment.json lists the runs for that script.
 
 #include <nlohmann/json.hpp>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -22,6 +21,7 @@
 #include "app/commands.h"
 #include "app/walk_setup.h"
 #include "common/error.h"
+#include "config/config_cases.h"
 #include "config/walk_config.h"
 #include "sim/robustness.h"
 #include "sim/walk_runner.h"
@@ -114,79 +114,6 @@ struct ExperimentOptions {
 
 // --- `lipwalk experiment robustness` -------------------------------------------------------
 
-// A mismatch or terrain case of configs/experiments/robustness-cases.yaml: the keys it sets on
-// top of robustness.yaml, each as a "key=value" assignment (the value in YAML).
-struct RobustnessCase {
-  std::string name;
-  std::string group;  // "nominal", "mismatch" or "terrain"
-  std::string label;
-  std::vector<std::string> assignments;
-};
-
-std::string CaseText(const YAML::Node& node, const std::string& where, const std::string& key) {
-  const YAML::Node value = node[key];
-  if (!value || !value.IsScalar() || value.Scalar().empty()) {
-    throw InputError(where + ": expected a non-empty text for " + key);
-  }
-  return value.Scalar();
-}
-
-// The cases in file order. A relative sim.model is a path in the data folder (the shipped
-// scenes), so the experiment runs from any working directory.
-std::vector<RobustnessCase> LoadRobustnessCases(const fs::path& path) {
-  if (!fs::is_regular_file(path)) {
-    throw RunError("the experiment's configuration " + path.string() + " is missing");
-  }
-  YAML::Node document;
-  try {
-    document = YAML::LoadFile(path.string());
-  } catch (const YAML::Exception& error) {
-    throw InputError(path.string() + ": malformed YAML: " + error.msg);
-  }
-  const YAML::Node list = document["cases"];
-  if (!list || !list.IsSequence() || list.size() == 0) {
-    throw InputError(path.string() + ": expected a non-empty list 'cases'");
-  }
-  std::vector<RobustnessCase> cases;
-  for (std::size_t i = 0; i < list.size(); ++i) {
-    const YAML::Node node = list[i];
-    const std::string where = path.string() + ": cases[" + std::to_string(i) + "]";
-    if (!node.IsMap()) throw InputError(where + ": expected {name, group, label, set}");
-    for (const auto& entry : node) {
-      const std::string key = entry.first.as<std::string>();
-      if (key != "name" && key != "group" && key != "label" && key != "set") {
-        throw InputError(where + ": unknown key '" + key + "' (expected name, group, label, set)");
-      }
-    }
-    RobustnessCase c{CaseText(node, where, "name"), CaseText(node, where, "group"),
-                     CaseText(node, where, "label"), {}};
-    for (const RobustnessCase& other : cases) {
-      if (other.name == c.name) throw InputError(where + ": case '" + c.name + "' is repeated");
-    }
-    YAML::Node set = node["set"];
-    if (set && !set.IsNull() && !set.IsMap()) {
-      throw InputError(where + ".set: expected configuration keys, as in a configuration file");
-    }
-    if (set && set.IsMap()) {
-      YAML::Node model = set["sim"] && set["sim"].IsMap() ? set["sim"]["model"] : YAML::Node();
-      if (model && model.IsScalar() && !model.Scalar().empty() &&
-          fs::path(model.Scalar()).is_relative()) {
-        set["sim"]["model"] = (DataDir() / model.Scalar()).string();
-      }
-      for (const auto& entry : set) {
-        c.assignments.push_back(entry.first.as<std::string>() + "=" + YAML::Dump(entry.second));
-      }
-    }
-    // Checked here, before any walk: every key and value of every case.
-    config::WalkConfig probe;
-    for (const std::string& assignment : c.assignments) {
-      config::ApplyOverride(probe, assignment, where + " '" + c.name + "'.set");
-    }
-    cases.push_back(std::move(c));
-  }
-  return cases;
-}
-
 config::WalkConfig LoadExperimentConfig(const fs::path& path,
                                         const std::vector<std::string>& overrides) {
   if (!fs::is_regular_file(path)) {
@@ -244,6 +171,13 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
       LoadExperimentConfig(config_dir / "robustness-push.yaml", options.overrides);
   const config::WalkConfig case_config =
       LoadExperimentConfig(config_dir / "robustness.yaml", options.overrides);
+  // The mismatch and terrain cases: each a set of keys on top of robustness.yaml.
+  const fs::path cases_path = config_dir / "robustness-cases.yaml";
+  if (!fs::is_regular_file(cases_path)) {
+    throw RunError("the experiment's configuration " + cases_path.string() + " is missing");
+  }
+  const std::vector<config::ConfigCase> cases =
+      config::LoadConfigCases(cases_path.string(), DataDir().string());
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
   const int threads = std::clamp(options.threads, 1, 2);
 
@@ -265,14 +199,12 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
     jobs.push_back({sim::PushScenario(push_base, sweep, trial), push_settings});
   }
   // Mismatch and terrain, frontal regulator on and off.
-  const std::vector<RobustnessCase> cases =
-      LoadRobustnessCases(config_dir / "robustness-cases.yaml");
   struct CaseRun {
-    const RobustnessCase* spec;
+    const config::ConfigCase* spec;
     bool regulator;
   };
   std::vector<CaseRun> case_runs;
-  for (const RobustnessCase& c : cases) {
+  for (const config::ConfigCase& c : cases) {
     for (bool regulator : {true, false}) {
       config::WalkConfig walk_config = case_config;
       config::ApplyOverride(walk_config,
@@ -281,9 +213,7 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
       if (options.quick) {
         config::ApplyOverride(walk_config, "sim.duration_s=12", "experiment robustness --quick");
       }
-      for (const std::string& assignment : c.assignments) {
-        config::ApplyOverride(walk_config, assignment, "robustness-cases.yaml '" + c.name + "'");
-      }
+      config::ApplyCase(c, cases_path.string(), walk_config);
       jobs.push_back({walk_config, walk_config});
       case_runs.push_back({&c, regulator});
     }

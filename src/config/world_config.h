@@ -14,7 +14,8 @@ namespace lipwalk::config {
 // The ground. flat: the scene as loaded. The others need models/scene_terrain.xml (a height field
 // named "terrain", filled in code): flat for x < start_x_m, then
 //   slope:       rises along +x by tan(slope_deg) (+ uphill, - downhill),
-//   cross_slope: rises toward +y by tan(slope_deg) (height 0 at y = 0),
+//   cross_slope: rises toward +y by tan(slope_deg) (height 0 at y = 0; at start_x_m the ground
+//                steps from level to the slope's height, y tan(slope_deg)),
 //   step:        one step of height_m (+ up, - down),
 //   bumps:       square cells of cell_m, heights uniform in [0, height_m], seeded by sim.seed.
 // A key the kind does not use is ignored (it keeps its value and round-trips, but has no effect).

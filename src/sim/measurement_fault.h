@@ -1,7 +1,7 @@
 #pragma once
 // Invalid measurements injected between the backend and the controller (a broken sensor or bus,
-// sim::MeasurementFault): from the fault's time on, for its number of ticks, one field per tick
-// of the measurement the controller gets is NaN or +-Inf.
+// the configuration's world.measurement_fault): from the fault's time on, for its number of
+// ticks, one field per tick of the measurement the controller gets is NaN or +-Inf.
 
 #include "control/robot_io.h"
 #include "sim/scenario.h"

@@ -1,5 +1,5 @@
 #pragma once
-// The walk's log (log.csv): one row every few ticks (sim::WalkConfig::log_rate_hz), its
+// The walk's log (log.csv): one row every few ticks (config sim.log_rate_hz), its
 // schema declared once, in LogColumns(): each column's name and how to get its value from the
 // tick. The same table writes the header and the rows; scripts/ read the columns by name.
 

@@ -41,7 +41,8 @@ class WalkSession {
  public:
   // Loads the models, builds the robot and the controller; with options.out_dir, creates the
   // folder, removes an old log.csv / summary.json and starts log.csv.partial. Throws
-  // InputError / RunError.
+  // InputError / RunError. The walk is `scenario`'s sim, command, disturbances and world
+  // sections; the controller runs with `settings` (usually the same configuration).
   WalkSession(const WalkConfig& scenario, const control::WalkingSettings& settings,
               const RunOptions& options);
   WalkSession(const WalkSession&) = delete;

@@ -102,15 +102,15 @@ class TerrainHeights {
   std::vector<double> cell_height_;
 };
 
-void FillTerrain(const WalkConfig& scenario, int terrain_geom, robot::RobotModel* world) {
-  const Terrain& terrain = scenario.world.terrain;
+void FillTerrain(const WalkConfig& config, int terrain_geom, robot::RobotModel* world) {
+  const Terrain& terrain = config.world.terrain;
   mjModel& m = world->mutable_mj();
   if (terrain_geom < 0 || m.geom_type[terrain_geom] != mjGEOM_HFIELD) {
     throw InputError("model file '" + world->path() +
                      "': world.terrain.kind " + config::ToString(terrain.kind) +
                      " needs a height field geom named 'terrain' (use models/scene_terrain.xml)");
   }
-  const TerrainHeights heights(m, terrain_geom, terrain, scenario.sim.seed);
+  const TerrainHeights heights(m, terrain_geom, terrain, config.sim.seed);
   const int field = heights.field();
   const int rows = m.hfield_nrow[field];
   const int cols = m.hfield_ncol[field];
@@ -131,21 +131,21 @@ void FillTerrain(const WalkConfig& scenario, int terrain_geom, robot::RobotModel
 
 }  // namespace
 
-void ApplyWorld(const WalkConfig& scenario, robot::RobotModel* world) {
+void ApplyWorld(const WalkConfig& config, robot::RobotModel* world) {
   const int terrain_geom = mj_name2id(&world->mj(), mjOBJ_GEOM, "terrain");
-  ApplyFriction(scenario.world.friction, terrain_geom, world);
-  ApplyPayload(scenario.world.payload, world);
-  if (scenario.world.terrain.kind == TerrainKind::kFlat && terrain_geom < 0) return;  // the floor
-  FillTerrain(scenario, terrain_geom, world);
+  ApplyFriction(config.world.friction, terrain_geom, world);
+  ApplyPayload(config.world.payload, world);
+  if (config.world.terrain.kind == TerrainKind::kFlat && terrain_geom < 0) return;  // the floor
+  FillTerrain(config, terrain_geom, world);
 }
 
-WalkModels LoadWalkModels(const WalkConfig& scenario) {
+WalkModels LoadWalkModels(const WalkConfig& config) {
   const std::string path =
-      scenario.sim.model.empty() ? robot::RobotModel::DefaultScenePath() : scenario.sim.model;
+      config.sim.model.empty() ? robot::RobotModel::DefaultScenePath() : config.sim.model;
   std::unique_lock<std::mutex> load_lock(ModelLoadMutex());
   WalkModels models{robot::RobotModel::Load(path), robot::RobotModel::Load(path)};
   load_lock.unlock();
-  ApplyWorld(scenario, &models.world);
+  ApplyWorld(config, &models.world);
   return models;
 }
 
