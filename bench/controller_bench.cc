@@ -36,7 +36,7 @@ class ClosedLoop {
   ClosedLoop() : config_(config::DemoConfig()) { Restart(); }
 
   void Restart() {
-    session_ = std::make_unique<sim::WalkSession>(app::ToScenario(config_), config_,
+    session_ = std::make_unique<sim::WalkSession>(config_, config_,
                                                   sim::RunOptions{});
   }
 
