@@ -28,7 +28,6 @@
 namespace lipwalk::control {
 namespace {
 
-
 // One closed-loop walk of the demo profile: the walk session that `lipwalk walk` runs (no
 // outputs), so that the timed Step() sees exactly the states of a real walk.
 class ClosedLoop {
@@ -36,8 +35,7 @@ class ClosedLoop {
   ClosedLoop() : config_(config::DemoConfig()) { Restart(); }
 
   void Restart() {
-    session_ = std::make_unique<sim::WalkSession>(config_, config_,
-                                                  sim::RunOptions{});
+    session_ = std::make_unique<sim::WalkSession>(config_, config_, sim::RunOptions{});
   }
 
   double time_s() const { return session_->time_s(); }

@@ -150,8 +150,8 @@ void QpSolve(benchmark::State& state, qp::QpStart start) {
   qp::QpOptions options;
   options.max_iterations = IkSettings().max_qp_iterations;
   for (std::size_t k = 0; k < problems.size(); ++k) {
-    solvers.emplace_back(first.num_variables(), first.num_equalities(),
-                         first.num_inequalities(), options);
+    solvers.emplace_back(first.num_variables(), first.num_equalities(), first.num_inequalities(),
+                         options);
     solvers.back().Solve(problems[k], qp::QpStart::kCold);
   }
   std::size_t k = 0;
@@ -176,25 +176,24 @@ void IkBuild(benchmark::State& state) {
   const IkSettings s;
   robot::Kinematics kinematics(model);
   // The facade's sets (ik/qp_ik.cc), without its IkTargets plumbing.
-  ComPositionTask com(double_support ? s.com_horizontal_standing.weight : s.com_horizontal.weight,
-                      double_support ? s.com_horizontal_standing.gain_per_s
-                                     : s.com_horizontal.gain_per_s);
+  ComPositionTask com(
+      double_support ? s.com_horizontal_standing.weight : s.com_horizontal.weight,
+      double_support ? s.com_horizontal_standing.gain_per_s : s.com_horizontal.gain_per_s);
   com.set_weight(2, s.com_height.weight);
   com.set_gain(2, s.com_height.gain_per_s);
   FrameOrientationTask torso(model.torso_site(), s.torso_orientation.weight,
                              s.torso_orientation.gain_per_s);
   FramePositionTask swing_position(model.sole_site(Side::kRight), s.swing_position.weight,
                                    s.swing_position.gain_per_s);
-  FrameOrientationTask swing_orientation(model.sole_site(Side::kRight),
-                                         s.swing_orientation.weight,
+  FrameOrientationTask swing_orientation(model.sole_site(Side::kRight), s.swing_orientation.weight,
                                          s.swing_orientation.gain_per_s);
   DampingTask damping(model, s.damping);
   JointPostureTask posture(model, s.posture.weight, s.posture.gain_per_s);
   posture.set_arm_weight(s.arm_posture.weight, s.arm_posture.gain_per_s);
   FrameContactConstraint stance(model, model.sole_site(Side::kLeft));
   FrameContactConstraint other(model, model.sole_site(Side::kRight));
-  PassiveJointConstraint ankle({model.leg(Side::kLeft, robot::kAnklePitch),
-                                model.leg(Side::kLeft, robot::kAnkleRoll)});
+  PassiveJointConstraint ankle(
+      {model.leg(Side::kLeft, robot::kAnklePitch), model.leg(Side::kLeft, robot::kAnkleRoll)});
   JointLimitConstraint limits(model, s.dt_s);
   IkSolver solver(model.nv());
   solver.AddTask(&com);
@@ -246,10 +245,7 @@ void EveryTermTick(benchmark::State& state) {
   }
   state.counters["failures"] = static_cast<double>(failures);
 }
-BENCHMARK(EveryTermTick)
-    ->Unit(benchmark::kMicrosecond)
-    ->Repetitions(5)
-    ->ReportAggregatesOnly(true);
+BENCHMARK(EveryTermTick)->Unit(benchmark::kMicrosecond)->Repetitions(5)->ReportAggregatesOnly(true);
 
 }  // namespace
 }  // namespace lipwalk::ik

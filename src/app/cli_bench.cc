@@ -79,8 +79,7 @@ nlohmann::json BenchIk(int repetitions) {
     // The QP alone, cold, on the problem just built: its share of the tick.
     const Clock::time_point qp_start = Clock::now();
     resolver.Solve(ik.last_problem(false), qp::QpStart::kCold);
-    qp_us.push_back(
-        std::chrono::duration<double, std::micro>(Clock::now() - qp_start).count());
+    qp_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - qp_start).count());
   }
   const double median = Percentile(tick_us, 0.5);
   nlohmann::json json;
@@ -96,10 +95,8 @@ nlohmann::json BenchIk(int repetitions) {
 
 nlohmann::json BenchLoop(double duration_s) {
   config::WalkConfig walk_config = config::DemoConfig();
-  config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(duration_s),
-                        "bench loop");
-  const sim::WalkSummary summary =
-      sim::RunWalk(walk_config, walk_config, sim::RunOptions{});
+  config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(duration_s), "bench loop");
+  const sim::WalkSummary summary = sim::RunWalk(walk_config, walk_config, sim::RunOptions{});
   nlohmann::json json;
   json["realtime_factor"] = summary.realtime_factor;
   json["controller_share"] = summary.controller_share;

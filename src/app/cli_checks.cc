@@ -36,8 +36,8 @@ void PrepareOutputFolder(const std::filesystem::path& dir, const std::string& fl
   std::error_code error;
   std::filesystem::create_directories(dir, error);
   if (error) {
-    throw InputError(flag + " '" + dir.string() + "': cannot create the folder: " +
-                     error.message());
+    throw InputError(flag + " '" + dir.string() +
+                     "': cannot create the folder: " + error.message());
   }
   CheckWritableFolder(dir, flag);
 }
@@ -52,8 +52,8 @@ CLI::Validator SignCheck(bool zero_allowed) {
         const double value = std::strtod(text.c_str(), &end);
         if (text.empty() || *end != '\0') return "'" + text + "' is not a number";
         const bool ok = zero_allowed ? value >= 0.0 : value > 0.0;  // NaN fails both
-        return ok ? std::string() : text + " is out of range: must be " +
-                                        (zero_allowed ? ">= 0" : "> 0");
+        return ok ? std::string()
+                  : text + " is out of range: must be " + (zero_allowed ? ">= 0" : "> 0");
       },
       zero_allowed ? "NONNEGATIVE" : "POSITIVE");
 }

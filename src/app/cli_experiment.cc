@@ -9,8 +9,8 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <functional>
 #include <fstream>
+#include <functional>
 #include <iomanip>
 #include <iostream>
 #include <memory>
@@ -20,12 +20,12 @@
 
 #include "app/commands.h"
 #include "app/walk_setup.h"
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "config/config_cases.h"
 #include "config/walk_config.h"
 #include "sim/robustness.h"
 #include "sim/walk_runner.h"
-#include "common/data_dir.h"
 
 namespace lipwalk::app {
 namespace {
@@ -99,8 +99,8 @@ const Experiment& FindExperiment(const std::string& name) {
   for (const Experiment& experiment : Experiments()) {
     if (experiment.name == name) return experiment;
   }
-  throw InputError("experiment: unknown NAME '" + name + "'; the experiments are: " +
-                   ExperimentNames());
+  throw InputError("experiment: unknown NAME '" + name +
+                   "'; the experiments are: " + ExperimentNames());
 }
 
 struct ExperimentOptions {
@@ -273,7 +273,8 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
          {"window_s", {segment.window_start_s, segment.t_end_s}},
          {"mean_vx_mps", segment.complete ? nlohmann::json(segment.mean_vx_mps) : nlohmann::json()},
          {"mean_vy_mps", segment.complete ? nlohmann::json(segment.mean_vy_mps) : nlohmann::json()},
-         {"mean_lateral_error_after_10s", s.fell ? nlohmann::json() : nlohmann::json(s.mean_lateral_error)},
+         {"mean_lateral_error_after_10s",
+          s.fell ? nlohmann::json() : nlohmann::json(s.mean_lateral_error)},
          {"steps", s.steps},
          {"safety", SafetyJson(s)}});
   }
@@ -307,10 +308,10 @@ std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
       {"turn-left", "yaw rate > 0 in place", Segment{0, 0, 0, 1}, Segment{}, range(0.25, 0.25, 4)},
       {"turn-right", "yaw rate < 0 in place", Segment{0, 0, 0, -1}, Segment{},
        range(0.25, 0.25, 4)},
-      {"turn-left-walking", "yaw rate > 0 at vx 0.5", Segment{0, 0, 0, 1},
-       Segment{0, 0.5, 0, 0}, range(0.25, 0.25, 4)},
-      {"turn-right-walking", "yaw rate < 0 at vx 0.5", Segment{0, 0, 0, -1},
-       Segment{0, 0.5, 0, 0}, range(0.25, 0.25, 4)},
+      {"turn-left-walking", "yaw rate > 0 at vx 0.5", Segment{0, 0, 0, 1}, Segment{0, 0.5, 0, 0},
+       range(0.25, 0.25, 4)},
+      {"turn-right-walking", "yaw rate < 0 at vx 0.5", Segment{0, 0, 0, -1}, Segment{0, 0.5, 0, 0},
+       range(0.25, 0.25, 4)},
   };
 }
 
@@ -336,13 +337,14 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
       command.t_s = start_s;
       command.vx_mps = direction.base.vx_mps + level * direction.unit.vx_mps;
       command.vy_mps = direction.base.vy_mps + level * direction.unit.vy_mps;
-      command.yaw_rate_radps = direction.base.yaw_rate_radps + level * direction.unit.yaw_rate_radps;
+      command.yaw_rate_radps =
+          direction.base.yaw_rate_radps + level * direction.unit.yaw_rate_radps;
       config::WalkConfig walk_config = base_config;
       walk_config.command = {config::CommandSegment{}, command};
-      const double ramp_s =
-          std::max({std::abs(command.vx_mps) / walk_config.envelope.acceleration_mps2,
-                    std::abs(command.vy_mps) / walk_config.envelope.acceleration_mps2,
-                    std::abs(command.yaw_rate_radps) / walk_config.envelope.yaw_acceleration_radps2});
+      const double ramp_s = std::max(
+          {std::abs(command.vx_mps) / walk_config.envelope.acceleration_mps2,
+           std::abs(command.vy_mps) / walk_config.envelope.acceleration_mps2,
+           std::abs(command.yaw_rate_radps) / walk_config.envelope.yaw_acceleration_radps2});
       walk_config.sim.duration_s = start_s + ramp_s + hold_s;
       walk_config.sim.stop_at_end_s = 0.0;
       config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
@@ -427,14 +429,13 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   if (options.quick) {
     throw InputError("experiment: --quick is only for 'robustness' and 'envelope'");
   }
-  const fs::path config_path =
-      DataDir() / "configs" / "experiments" / (experiment.name + ".yaml");
+  const fs::path config_path = DataDir() / "configs" / "experiments" / (experiment.name + ".yaml");
   if (!fs::is_regular_file(config_path)) {
     throw RunError("the experiment's configuration " + config_path.string() + " is missing");
   }
-  const fs::path out_dir =
-      options.out_dir.empty() ? fs::path("out") / "experiments" / experiment.name
-                              : fs::path(options.out_dir);
+  const fs::path out_dir = options.out_dir.empty()
+                               ? fs::path("out") / "experiments" / experiment.name
+                               : fs::path(options.out_dir);
   PrepareOutputFolder(out_dir, "--out");  // before the first walk, not after it
 
   nlohmann::json manifest;
@@ -454,8 +455,7 @@ int RunExperimentCommand(const ExperimentOptions& options) {
     any_fell = any_fell || summary.fell;
     if (!options.quiet) {
       std::cerr << "lipwalk: run '" << run.name << "': " << std::fixed << std::setprecision(1)
-                << summary.duration_s << " s, "
-                << summary.steps << " steps"
+                << summary.duration_s << " s, " << summary.steps << " steps"
                 << (summary.fell ? ", the robot FELL at t = " + std::to_string(summary.fall_time_s)
                                  : std::string(", no fall"))
                 << "\n"
@@ -508,8 +508,7 @@ void RegisterExperimentCommand(CLI::App& app) {
           "): its walks, the plots of each, and DIR/results.json + DIR/report.md with the "
           "paper's numbers beside ours. Exit 3 if a run fell (results are still written; "
           "not for robustness, where falls are the result).");
-  command->add_option("NAME", options->name, "the experiment: " + ExperimentNames())
-      ->required();
+  command->add_option("NAME", options->name, "the experiment: " + ExperimentNames())->required();
   command->add_option("--out", options->out_dir, "output folder (default out/experiments/NAME)");
   command->add_option("--set", options->overrides,
                       "override one configuration key in every run (repeatable)");
@@ -517,9 +516,11 @@ void RegisterExperimentCommand(CLI::App& app) {
   command->add_flag("--quick", options->quick,
                     "robustness and envelope only: a short version (robustness: 1 trial at 5 and "
                     "30 N*s, 12 s cases; envelope: the first level of each direction, held 4 s)");
-  command->add_option("--threads", options->threads,
-                      "robustness and envelope: walks in parallel, 1 or 2 (default 2; the results do not "
-                      "depend on it)")
+  command
+      ->add_option(
+          "--threads", options->threads,
+          "robustness and envelope: walks in parallel, 1 or 2 (default 2; the results do not "
+          "depend on it)")
       ->check(CLI::Range(1, 2));
   command->callback([options]() {
     const int code = RunExperimentCommand(*options);

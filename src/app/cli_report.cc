@@ -17,8 +17,8 @@
 #include <vector>
 
 #include "app/commands.h"
-#include "common/error.h"
 #include "common/data_dir.h"
+#include "common/error.h"
 
 extern char** environ;
 
@@ -36,8 +36,7 @@ std::string PythonInterpreter() {
 }  // namespace
 
 int RunDataScript(const std::string& script, const std::vector<std::string>& args) {
-  const std::filesystem::path script_path =
-      DataDir() / "scripts" / script;
+  const std::filesystem::path script_path = DataDir() / "scripts" / script;
   if (!std::filesystem::is_regular_file(script_path)) {
     throw RunError("the script " + script_path.string() +
                    " does not exist (lipwalk looks for its data in $LIPWALK_DATA_DIR, then "
@@ -58,8 +57,7 @@ int RunDataScript(const std::string& script, const std::vector<std::string>& arg
   std::cout.flush();
   std::cerr.flush();
   pid_t pid = 0;
-  const int spawn_error =
-      posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
+  const int spawn_error = posix_spawn(&pid, python.c_str(), nullptr, nullptr, argv.data(), environ);
   if (spawn_error != 0) {
     throw RunError("cannot start " + python + ": " + std::strerror(spawn_error));
   }
@@ -82,8 +80,9 @@ void RegisterReportCommand(CLI::App& app) {
       "footsteps, torques) into DIR/plots/*.png and DIR/report.md. Needs /usr/bin/python3 with "
       "matplotlib and numpy.");
   report->add_option("DIR", *run_dir, "the --out folder of a walk (holds log.csv)")->required();
-  report->add_option("--portrait-last", *portrait_last_s,
-                     "phase portraits over the last S simulated seconds only (0: whole run)")
+  report
+      ->add_option("--portrait-last", *portrait_last_s,
+                   "phase portraits over the last S simulated seconds only (0: whole run)")
       ->check(NonNegativeNumber());
   report->callback([run_dir, portrait_last_s]() {
     if (!std::filesystem::is_directory(*run_dir)) {

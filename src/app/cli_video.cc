@@ -38,9 +38,9 @@ int RunVideoCommand(const VideoOptions& options) {
   const config::WalkConfig walk_config =
       ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
   // The renderer's own copy of the model: same geometry as the simulated world.
-  const robot::RobotModel model = robot::RobotModel::Load(
-      walk_config.sim.model.empty() ? robot::RobotModel::DefaultScenePath()
-                                  : walk_config.sim.model);
+  const robot::RobotModel model =
+      robot::RobotModel::Load(walk_config.sim.model.empty() ? robot::RobotModel::DefaultScenePath()
+                                                            : walk_config.sim.model);
   render::VideoSettings video_settings;
   video_settings.path = (std::filesystem::path(options.out_dir) / "walk.mp4").string();
   video_settings.width = options.width;
@@ -70,8 +70,10 @@ int RunVideoCommand(const VideoOptions& options) {
   const int frames = video.Finish();
 
   nlohmann::json out = nlohmann::json::parse(sim::SummaryJson(summary));
-  out["video"] = {{"path", video_settings.path}, {"frames", frames},
-                  {"fps", options.fps},         {"width", options.width},
+  out["video"] = {{"path", video_settings.path},
+                  {"frames", frames},
+                  {"fps", options.fps},
+                  {"width", options.width},
                   {"height", options.height}};
   std::cout << out.dump(2) << "\n";
   if (!options.quiet) {
@@ -88,25 +90,29 @@ int RunVideoCommand(const VideoOptions& options) {
 void RegisterVideoCommand(CLI::App& app) {
   auto options = std::make_shared<VideoOptions>();
   CLI::App* video = app.add_subcommand(
-      "video", "Walk as `lipwalk walk` and render it to DIR/walk.mp4 (MuJoCo offscreen + ffmpeg; "
-               "needs an X display, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\"). Exit code 3 "
-               "if it fell.");
+      "video",
+      "Walk as `lipwalk walk` and render it to DIR/walk.mp4 (MuJoCo offscreen + ffmpeg; "
+      "needs an X display, e.g. xvfb-run -a -s \"-screen 0 1280x1024x24\"). Exit code 3 "
+      "if it fell.");
   video->add_option("--config", options->config_path, "YAML configuration (see configs/)")
       ->check(CLI::ExistingFile);
   video->add_option("--out", options->out_dir, "output folder")->capture_default_str();
   video->add_option("--set", options->overrides,
                     "override one key, e.g. --set gait.step_time_s=0.32 (repeatable)");
-  video->add_option("--duration", options->duration_s,
-                    "simulated seconds (overrides sim.duration_s)")
+  video
+      ->add_option("--duration", options->duration_s,
+                   "simulated seconds (overrides sim.duration_s)")
       ->check(PositiveNumber());
   video->add_option("--fps", options->fps, "frames per second of the video")
       ->check(CLI::Range(1, 240))
       ->capture_default_str();
-  video->add_option("--width", options->width,
-                    "pixels, even, at most the model's offscreen width (offwidth)")
+  video
+      ->add_option("--width", options->width,
+                   "pixels, even, at most the model's offscreen width (offwidth)")
       ->capture_default_str();
-  video->add_option("--height", options->height,
-                    "pixels, even, at most the model's offscreen height (offheight)")
+  video
+      ->add_option("--height", options->height,
+                   "pixels, even, at most the model's offscreen height (offheight)")
       ->capture_default_str();
   video->add_flag("--quiet", options->quiet, "no progress lines");
   video->callback([options]() {

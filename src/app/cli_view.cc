@@ -59,8 +59,9 @@ int RunViewCommand(const ViewOptions& options) {
 void RegisterViewCommand(CLI::App& app) {
   auto options = std::make_shared<ViewOptions>();
   CLI::App* view = app.add_subcommand(
-      "view", "Watch the robot walk in a window, in real time: Up/Down vx, Left/Right vy, "
-              "P push (Shift+P the other way), Space pause, R reset, Esc quit.");
+      "view",
+      "Watch the robot walk in a window, in real time: Up/Down vx, Left/Right vy, "
+      "P push (Shift+P the other way), Space pause, R reset, Esc quit.");
   view->add_option("--config", options->config_path,
                    "YAML configuration (see configs/): the robot, gains and the starting command")
       ->check(CLI::ExistingFile);

@@ -33,8 +33,7 @@ int RunWalkCommand(const WalkOptions& options) {
   sim::RunOptions run_options;
   run_options.out_dir = options.out_dir;
   run_options.progress = !options.quiet;
-  const sim::WalkSummary summary =
-      sim::RunWalk(walk_config, walk_config, run_options);
+  const sim::WalkSummary summary = sim::RunWalk(walk_config, walk_config, run_options);
   // Written after the run, beside the summary: a run that failed leaves no outputs behind.
   {
     std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
@@ -55,14 +54,16 @@ int RunWalkCommand(const WalkOptions& options) {
 void RegisterWalkCommand(CLI::App& app) {
   auto options = std::make_shared<WalkOptions>();
   CLI::App* walk = app.add_subcommand(
-      "walk", "Walk the Digit-like robot in MuJoCo (default: the demo profile). Exit code 3 if "
-              "it fell.");
+      "walk",
+      "Walk the Digit-like robot in MuJoCo (default: the demo profile). Exit code 3 if "
+      "it fell.");
   walk->add_option("--config", options->config_path, "YAML configuration (see configs/)")
       ->check(CLI::ExistingFile);
   walk->add_option("--out", options->out_dir, "output folder")->capture_default_str();
   walk->add_option("--set", options->overrides,
                    "override one key, e.g. --set gait.step_time_s=0.32 (repeatable)");
-  walk->add_option("--duration", options->duration_s, "simulated seconds (overrides sim.duration_s)")
+  walk->add_option("--duration", options->duration_s,
+                   "simulated seconds (overrides sim.duration_s)")
       ->check(PositiveNumber());
   walk->add_flag("--quiet", options->quiet, "no progress lines");
   walk->callback([options]() {

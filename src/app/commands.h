@@ -9,11 +9,11 @@
 
 namespace lipwalk::app {
 
-void RegisterLipCommands(CLI::App& app);    // `lip`, `template`   (cli_lip.cc)
-void RegisterWalkCommand(CLI::App& app);    // `walk`              (cli_walk.cc)
-void RegisterBenchCommands(CLI::App& app);  // `bench ik|loop`     (cli_bench.cc)
-void RegisterVideoCommand(CLI::App& app);   // `video`             (cli_video.cc)
-void RegisterViewCommand(CLI::App& app);    // `view`              (cli_view.cc)
+void RegisterLipCommands(CLI::App& app);        // `lip`, `template`   (cli_lip.cc)
+void RegisterWalkCommand(CLI::App& app);        // `walk`              (cli_walk.cc)
+void RegisterBenchCommands(CLI::App& app);      // `bench ik|loop`     (cli_bench.cc)
+void RegisterVideoCommand(CLI::App& app);       // `video`             (cli_video.cc)
+void RegisterViewCommand(CLI::App& app);        // `view`              (cli_view.cc)
 void RegisterReportCommand(CLI::App& app);      // `report`            (cli_report.cc)
 void RegisterExperimentCommand(CLI::App& app);  // `experiment`        (cli_experiment.cc)
 

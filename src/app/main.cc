@@ -29,7 +29,8 @@ std::vector<CLI::App*> NamedSubcommands(CLI::App* command) {
 
 std::string NameList(const std::vector<CLI::App*>& commands) {
   std::string names;
-  for (const CLI::App* command : commands) names += (names.empty() ? "" : ", ") + command->get_name();
+  for (const CLI::App* command : commands)
+    names += (names.empty() ? "" : ", ") + command->get_name();
   return names;
 }
 
@@ -56,8 +57,7 @@ UsageProblem DescribeParseError(CLI::App& app, int argc, char** argv, const CLI:
       if (sub->check_name(word)) next = sub;
     }
     if (next == nullptr) {
-      return {chain, where + "unknown subcommand '" + word + "'; one of: " +
-                         NameList(subcommands)};
+      return {chain, where + "unknown subcommand '" + word + "'; one of: " + NameList(subcommands)};
     }
     command = next;
     chain += " " + word;

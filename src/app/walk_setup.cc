@@ -5,8 +5,7 @@
 namespace lipwalk::app {
 
 config::WalkConfig ResolveWalkConfig(const std::string& config_path,
-                                     const std::vector<std::string>& overrides,
-                                     double duration_s) {
+                                     const std::vector<std::string>& overrides, double duration_s) {
   config::WalkConfig walk_config =
       config_path.empty() ? config::DemoConfig() : config::LoadWalkConfig(config_path);
   for (const std::string& assignment : overrides) {

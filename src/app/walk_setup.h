@@ -15,7 +15,6 @@ namespace lipwalk::app {
 // "key=value" override in order, then the duration when positive; each step validated, errors
 // naming the flag.
 config::WalkConfig ResolveWalkConfig(const std::string& config_path,
-                                     const std::vector<std::string>& overrides,
-                                     double duration_s);
+                                     const std::vector<std::string>& overrides, double duration_s);
 
 }  // namespace lipwalk::app

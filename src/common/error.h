@@ -10,11 +10,11 @@ namespace lipwalk {
 // The one rule of every subcommand (src/app/main.cc applies it; `lipwalk --help` and the README
 // state it).
 enum ExitCode : int {
-  kExitSuccess = 0,     // also --help and --version
-  kExitInternal = 1,    // an internal error, or the environment lacks something (display, ffmpeg,
-                        // Python, a shipped data file)
-  kExitBadInput = 2,    // InputError, and every command-line parse error
-  kExitRobotFell = 3,   // walk, video, experiment paper-*: a run fell (outputs still written)
+  kExitSuccess = 0,    // also --help and --version
+  kExitInternal = 1,   // an internal error, or the environment lacks something (display, ffmpeg,
+                       // Python, a shipped data file)
+  kExitBadInput = 2,   // InputError, and every command-line parse error
+  kExitRobotFell = 3,  // walk, video, experiment paper-*: a run fell (outputs still written)
 };
 
 // Bad input from the user: a flag, a configuration key, an input file that is missing or

@@ -11,9 +11,9 @@ std::string FormatNumber(double value) {
   char buffer[64];
   // Whole numbers as integers (1000000 rather than 1e+06); otherwise the shortest round trip.
   const bool whole = std::fabs(value) < 1e15 && value == std::trunc(value);
-  const auto result = whole ? std::to_chars(buffer, buffer + sizeof buffer, value,
-                                            std::chars_format::fixed, 0)
-                            : std::to_chars(buffer, buffer + sizeof buffer, value);
+  const auto result =
+      whole ? std::to_chars(buffer, buffer + sizeof buffer, value, std::chars_format::fixed, 0)
+            : std::to_chars(buffer, buffer + sizeof buffer, value);
   return std::string(buffer, result.ptr);
 }
 

@@ -50,8 +50,10 @@ std::vector<ConfigCase> LoadConfigCases(const std::string& path,
         throw InputError(where + "." + key + ": unknown key (expected name, group, label, set)");
       }
     }
-    ConfigCase c{CaseText(node, where, "name"), CaseText(node, where, "group"),
-                 CaseText(node, where, "label"), {}};
+    ConfigCase c{CaseText(node, where, "name"),
+                 CaseText(node, where, "group"),
+                 CaseText(node, where, "label"),
+                 {}};
     for (const ConfigCase& other : cases) {
       if (other.name == c.name) throw InputError(where + ".name: '" + c.name + "' is repeated");
     }

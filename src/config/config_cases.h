@@ -18,7 +18,7 @@
 namespace lipwalk::config {
 
 struct ConfigCase {
-  std::string name;   // unique in its file
+  std::string name;  // unique in its file
   std::string group;
   std::string label;  // for reports
   // `set` as "key=value" assignments (one per top-level key, the value in YAML), for
@@ -30,8 +30,7 @@ struct ConfigCase {
 // (applied to a default configuration). A relative sim.model in a `set` is taken relative to
 // `model_base_dir` (the data folder of the shipped scenes), so the cases run from any working
 // directory. Throws InputError naming the file, the case and the key.
-std::vector<ConfigCase> LoadConfigCases(const std::string& path,
-                                        const std::string& model_base_dir);
+std::vector<ConfigCase> LoadConfigCases(const std::string& path, const std::string& model_base_dir);
 
 // Applies the case's assignments to `config`, errors naming `source_name` and the case.
 void ApplyCase(const ConfigCase& c, const std::string& source_name, WalkConfig& config);

@@ -113,13 +113,10 @@ std::string Describe(const YAML::Node& node) {
   switch (node.Type()) {
     case YAML::NodeType::Scalar:
       return (IsQuoted(node) ? "the string " : "") + QuoteYaml(Truncated(node.Scalar(), 60));
-    case YAML::NodeType::Sequence:
-      return "a list";
-    case YAML::NodeType::Map:
-      return "a mapping";
+    case YAML::NodeType::Sequence: return "a list";
+    case YAML::NodeType::Map: return "a mapping";
     case YAML::NodeType::Null:
-    case YAML::NodeType::Undefined:
-      break;
+    case YAML::NodeType::Undefined: break;
   }
   return "nothing";
 }
@@ -128,12 +125,10 @@ double DecodeNumber(const YAML::Node& node, const Where& where) {
   double value = 0.0;
   if (node.IsScalar() && !IsQuoted(node)) {
     switch (ParseNumber(node.Scalar(), &value)) {
-      case NumberText::kOk:
-        return value;
+      case NumberText::kOk: return value;
       case NumberText::kUnrepresentable:
         where.Fail(Truncated(node.Scalar(), 60) + " is too large or too small for a double");
-      case NumberText::kNotANumber:
-        break;
+      case NumberText::kNotANumber: break;
     }
   }
   where.Fail("expected a number, got " + Describe(node));
@@ -179,7 +174,6 @@ std::string DecodeName(const YAML::Node& node, const Where& where) {
   return node.Scalar();
 }
 
-
 std::string QuoteYaml(const std::string& text) {
   std::string quoted = "\"";
   for (const char c : text) {
@@ -220,11 +214,9 @@ std::string UnknownKey(const std::string& key, const std::string& section,
   }
   std::string problem = "unknown key";
   if (!closest.empty()) problem += " (did you mean " + closest + "?)";
-  problem += section.empty() ? "; the top-level keys are: "
-                             : "; the keys of " + section + " are: ";
+  problem += section.empty() ? "; the top-level keys are: " : "; the keys of " + section + " are: ";
   return problem + Join(allowed, ", ");
 }
-
 
 std::string Comment(const std::string& doc, const std::string& allowed) {
   if (doc.empty()) return allowed;

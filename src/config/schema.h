@@ -185,8 +185,9 @@ KeyMarks ParseStruct(const YAML::Node& node, const Where& where, S& out) {
       if (field == nullptr) at_key.Fail(UnknownKey(key, where.path(), schema.Keys()));
       if (Contains(marks, key)) {
         const YAML::Mark first = MarkOf(marks, key);
-        at_key.Fail("duplicate key" + (first.is_null() ? std::string() : " (first at line " +
-                                                          std::to_string(first.line + 1) + ")"));
+        at_key.Fail("duplicate key" +
+                    (first.is_null() ? std::string()
+                                     : " (first at line " + std::to_string(first.line + 1) + ")"));
       }
       marks.emplace_back(key, key_node.Mark());
       field->parse(entry.second, where.Key(key, entry.second.Mark()), out);
@@ -408,8 +409,7 @@ Field<S> Choice(std::string key, E S::*member, Names<E> names, std::string doc) 
 
 // A fixed number of numbers, each in `range`: [x, y, z].
 template <class S, std::size_t N>
-Field<S> Numbers(std::string key, std::array<double, N> S::*member, Range range,
-                 std::string doc) {
+Field<S> Numbers(std::string key, std::array<double, N> S::*member, Range range, std::string doc) {
   Field<S> field;
   field.key = std::move(key);
   field.doc = std::move(doc);
@@ -417,8 +417,7 @@ Field<S> Numbers(std::string key, std::array<double, N> S::*member, Range range,
   field.parse = [member, range](const YAML::Node& node, const Where& where, S& out) {
     if (!node.IsSequence() || node.size() != N) {
       where.Fail("expected a list of " + std::to_string(N) + " numbers, got " +
-                 (node.IsSequence() ? "a list of " + std::to_string(node.size())
-                                    : Describe(node)));
+                 (node.IsSequence() ? "a list of " + std::to_string(node.size()) : Describe(node)));
     }
     std::array<double, N> values{};
     std::size_t i = 0;
@@ -604,8 +603,7 @@ class Fields {
     return Add(schema::Section<S, T>(std::move(key), Own(member), std::move(doc)));
   }
   template <class B, class T>
-  Field<S>& List(std::string key, std::vector<T> B::*member, std::string doc,
-                 Order<T> order = {}) {
+  Field<S>& List(std::string key, std::vector<T> B::*member, std::string doc, Order<T> order = {}) {
     return Add(schema::List<S, T>(std::move(key), Own(member), std::move(doc), std::move(order)));
   }
   // A rule across fields, reported at `key`.

@@ -68,8 +68,9 @@ void Terrain::Describe(Fields& f) {
            "step: + up, - down; bumps: largest bump (>= 0)");
   f.Number("cell_m", &S::cell_m, Closed(0.02, 2.0), "bumps: side of a square cell");
   f.Number("start_x_m", &S::start_x_m, Closed(-1.0, 10.0), "end of the flat start area (x)");
-  f.Invariant("height_m", [](const S& t) { return t.kind != TerrainKind::kBumps || t.height_m >= 0.0; },
-              "bumps need height_m >= 0");
+  f.Invariant(
+      "height_m", [](const S& t) { return t.kind != TerrainKind::kBumps || t.height_m >= 0.0; },
+      "bumps need height_m >= 0");
 }
 
 template <class Fields>
@@ -281,8 +282,8 @@ std::string ToString(control::ReferenceIntegration integration) {
   return schema::NameOf(control::ReferenceIntegrationNames(), integration);
 }
 
-#define LIPWALK_CONFIG_EQUALITY(T)                                                    \
-  bool operator==(const T& a, const T& b) { return schema::EqualStruct(a, b); }       \
+#define LIPWALK_CONFIG_EQUALITY(T)                                              \
+  bool operator==(const T& a, const T& b) { return schema::EqualStruct(a, b); } \
   bool operator!=(const T& a, const T& b) { return !schema::EqualStruct(a, b); }
 LIPWALK_CONFIG_EQUALITY(SimConfig)
 LIPWALK_CONFIG_EQUALITY(CommandSegment)

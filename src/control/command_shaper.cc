@@ -5,8 +5,7 @@
 
 namespace lipwalk::control {
 
-void CommandShaper::Update(const WalkCommand& command, bool follow, bool stepping,
-                           double dt_s) {
+void CommandShaper::Update(const WalkCommand& command, bool follow, bool stepping, double dt_s) {
   requested_ = command;
   auto bound = [](double value, double low, double high) {
     return std::isfinite(value) ? std::clamp(value, low, high) : 0.0;
@@ -25,8 +24,8 @@ void CommandShaper::Update(const WalkCommand& command, bool follow, bool steppin
   applied_.vx_mps += std::clamp(wanted.vx_mps - applied_.vx_mps, -max_change, max_change);
   applied_.vy_mps += std::clamp(wanted.vy_mps - applied_.vy_mps, -max_change, max_change);
   const double max_yaw_change = envelope_.yaw_acceleration_radps2 * dt_s;
-  applied_.yaw_rate_radps += std::clamp(wanted.yaw_rate_radps - applied_.yaw_rate_radps,
-                                        -max_yaw_change, max_yaw_change);
+  applied_.yaw_rate_radps +=
+      std::clamp(wanted.yaw_rate_radps - applied_.yaw_rate_radps, -max_yaw_change, max_yaw_change);
   if (stepping) heading_rad_ += applied_.yaw_rate_radps * dt_s;
 }
 

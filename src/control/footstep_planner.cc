@@ -95,9 +95,9 @@ void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
   const double max_len = footstep_.max_step_length_m;
   const double u_x_clamped = std::clamp(u_x, -max_len, max_len);
   const double lateral_sign = stance == robot::Side::kRight ? 1.0 : -1.0;
-  const double u_y_clamped = lateral_sign * std::clamp(lateral_sign * u_y,
-                                                       footstep_.min_step_width_m,
-                                                       footstep_.max_step_width_m);
+  const double u_y_clamped =
+      lateral_sign *
+      std::clamp(lateral_sign * u_y, footstep_.min_step_width_m, footstep_.max_step_width_m);
   if (u_x_clamped != u_x || u_y_clamped != u_y || !std::isfinite(u_x) || !std::isfinite(u_y)) {
     ++clamps_;
   }

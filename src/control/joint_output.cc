@@ -42,9 +42,8 @@ void JointOutput::ResyncAnkle(robot::Side side, const JointVector& q_rad) {
   for (int a : ankles_[static_cast<int>(side)]) reference_rad_(a) = q_rad(a);
 }
 
-void JointOutput::IntegrateReference(const Eigen::VectorXd& qvel_desired,
-                                     const JointVector& q_rad, bool stepping,
-                                     robot::Side stance) {
+void JointOutput::IntegrateReference(const Eigen::VectorXd& qvel_desired, const JointVector& q_rad,
+                                     bool stepping, robot::Side stance) {
   const double dt = period_s_;
   const double max_offset = pd_.max_reference_offset_rad;
   const bool from_measured = pd_.reference_integration == ReferenceIntegration::kMeasured;

@@ -28,9 +28,8 @@ class JointOutput {
                           bool stepping, robot::Side stance);
   // `feedforward_Nm` (nv) is applied on the swing leg's joints only.
   const TorqueCommand& Torques(const Eigen::VectorXd& qvel_desired, const JointVector& q_rad,
-                               const JointVector& qdot_radps,
-                               const Eigen::VectorXd& feedforward_Nm, bool stepping,
-                               robot::Side stance, double time_since_touchdown_s);
+                               const JointVector& qdot_radps, const Eigen::VectorXd& feedforward_Nm,
+                               bool stepping, robot::Side stance, double time_since_touchdown_s);
   // Joint damping only (fall, fault); a joint whose rate is not finite gets zero.
   const TorqueCommand& DampingTorques(const JointVector& qdot_radps);
 

@@ -14,8 +14,8 @@ using JointVector = Eigen::Matrix<double, kActuatorCount, 1>;
 
 struct Measurement {
   double time_s = 0.0;
-  JointVector joint_position_rad = JointVector::Zero();    // encoders
-  JointVector joint_velocity_radps = JointVector::Zero();  // differentiated encoders
+  JointVector joint_position_rad = JointVector::Zero();                   // encoders
+  JointVector joint_velocity_radps = JointVector::Zero();                 // differentiated encoders
   Eigen::Quaterniond imu_orientation_W = Eigen::Quaterniond::Identity();  // torso, from the IMU
   Eigen::Vector3d imu_angular_velocity_B = Eigen::Vector3d::Zero();       // gyro, torso frame
   // State-estimator outputs (base = torso origin). On hardware: leg odometry fused with the IMU.

@@ -27,12 +27,12 @@ void TaskReferences::SetLanding(const Eigen::Vector3d& stance_foot_W, const Eige
                                 const Eigen::Vector2d& u_H) {
   swing_.target_xy_W = stance_foot_W.head<2>() + R_WH * u_H;
   swing_.landing_z_m = stance_foot_W.z() - gait_.landing_depth_m;
-  swing_target_W_ = Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(),
-                                    swing_.landing_z_m);
+  swing_target_W_ =
+      Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);
 }
 
-void TaskReferences::FillStanding(const Standing& state, double heading_rad,
-                                  double yaw_rate_radps, ik::IkTargets* targets) const {
+void TaskReferences::FillStanding(const Standing& state, double heading_rad, double yaw_rate_radps,
+                                  ik::IkTargets* targets) const {
   targets->torso_orientation_W = HeadingOrientation(heading_rad);
   targets->torso_angular_velocity_W = Eigen::Vector3d(0.0, 0.0, yaw_rate_radps);
   targets->double_support = true;
@@ -41,8 +41,8 @@ void TaskReferences::FillStanding(const Standing& state, double heading_rad,
   targets->com_velocity_W.setZero();
 }
 
-void TaskReferences::FillStepping(const Stepping& state, double heading_rad,
-                                  double yaw_rate_radps, ik::IkTargets* targets) {
+void TaskReferences::FillStepping(const Stepping& state, double heading_rad, double yaw_rate_radps,
+                                  ik::IkTargets* targets) {
   targets->torso_orientation_W = HeadingOrientation(heading_rad);
   targets->torso_angular_velocity_W = Eigen::Vector3d(0.0, 0.0, yaw_rate_radps);
   targets->double_support = false;

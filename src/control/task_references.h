@@ -29,9 +29,9 @@ class TaskReferences {
   };
   struct Stepping {
     robot::Side stance;
-    Eigen::Vector3d com_W;            // measured
+    Eigen::Vector3d com_W;  // measured
     Eigen::Vector3d stance_foot_W;
-    Eigen::Vector2d com_velocity_H;   // LIP velocities (sagittal, frontal)
+    Eigen::Vector2d com_velocity_H;  // LIP velocities (sagittal, frontal)
     double swing_time_s;
     double touchdown_heading_rad;
   };

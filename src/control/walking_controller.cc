@@ -133,12 +133,10 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
     return;
   }
   const LipPlaneStates& lip = lip_.states();
-  TaskReferences::Stepping state{gait_.stance(),
-                                 kinematics_.com_position_W(),
-                                 lip.stance_foot_W,
-                                 Eigen::Vector2d(lip.x.y(), lip.y.y()),
-                                 gait_.swing_time_s(),
-                                 command_.HeadingAhead_rad(gait_.TimeToTouchdown_s())};
+  TaskReferences::Stepping state{
+      gait_.stance(),       kinematics_.com_position_W(),
+      lip.stance_foot_W,    Eigen::Vector2d(lip.x.y(), lip.y.y()),
+      gait_.swing_time_s(), command_.HeadingAhead_rad(gait_.TimeToTouchdown_s())};
   references_.FillStepping(state, heading, yaw_rate, targets);
   telemetry_.swing_foot_W = kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W;
 }
@@ -147,8 +145,8 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
                                              const WalkCommand& command) {
   // The controller runs on the measurement's clock: a measurement that is not newer than the
   // last one (stale, or out of order) is invalid like a non-finite one.
-  const double dt_s = started_ ? measurement.time_s - last_measurement_time_s_
-                               : settings_.control_period_s;
+  const double dt_s =
+      started_ ? measurement.time_s - last_measurement_time_s_ : settings_.control_period_s;
   if (!(dt_s > 0.0) || !LoadMeasurement(measurement)) {
     return HandleInvalidMeasurement(measurement);
   }
@@ -200,8 +198,7 @@ void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired, 
   // is re-solved from the measured state every tick, so its raw difference is noisy).
   if (has_previous_qvel_desired_) {
     const double dt = dt_s;
-    const double alpha =
-        dt / (dt + std::max(0.0, settings_.pd.feedforward_acceleration_filter_s));
+    const double alpha = dt / (dt + std::max(0.0, settings_.pd.feedforward_acceleration_filter_s));
     qacc_desired_ += alpha * ((qvel_desired - qvel_desired_previous_) / dt - qacc_desired_);
   }
   qvel_desired_previous_ = qvel_desired;

@@ -41,7 +41,7 @@ struct ControllerTelemetry {
   robot::Side stance = robot::Side::kLeft;
   double time_in_step_s = 0.0;
   int steps = 0;
-  WalkCommand command_applied;          // after the start-up sequence and the rate limit
+  WalkCommand command_applied;  // after the start-up sequence and the rate limit
   Eigen::Vector2d lip_x = Eigen::Vector2d::Zero();  // sagittal (p, v) rel. stance foot, now
   Eigen::Vector2d lip_y = Eigen::Vector2d::Zero();  // frontal
   Eigen::Vector2d x_pre = Eigen::Vector2d::Zero();  // predicted pre-impact states

@@ -52,8 +52,8 @@ struct GaitSettings {
              "switch anyway, x T");
     f.Number("swing_target_freeze_phase", &S::swing_target_freeze_phase, Closed(0.3, 1.0),
              "the landing point stops moving, x T");
-    f.Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase,
-             Closed(0.5, 1.0), "swing foot's horizontal motion done at, x T");
+    f.Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase, Closed(0.5, 1.0),
+             "swing foot's horizontal motion done at, x T");
     f.Number("stand_s", &S::stand_s, Closed(0.0, 10.0), "balance before stepping");
     f.Number("step_in_place_s", &S::step_in_place_s, Closed(0.0, 30.0),
              "stepping in place before the command");
@@ -79,8 +79,7 @@ struct CommandEnvelope {
     f.Number("max_forward_mps", &S::max_forward_mps, Closed(0.0, 1.5), "largest vx");
     f.Number("max_backward_mps", &S::max_backward_mps, Closed(0.0, 1.5), "largest -vx");
     f.Number("max_lateral_mps", &S::max_lateral_mps, Closed(0.0, 0.6), "largest |vy|");
-    f.Number("max_yaw_rate_radps", &S::max_yaw_rate_radps, Closed(0.0, 1.0),
-             "largest |yaw rate|");
+    f.Number("max_yaw_rate_radps", &S::max_yaw_rate_radps, Closed(0.0, 1.0), "largest |yaw rate|");
     f.Number("acceleration_mps2", &S::acceleration_mps2, Closed(0.01, 5.0),
              "rate limit on vx and vy");
     f.Number("yaw_acceleration_radps2", &S::yaw_acceleration_radps2, Closed(0.01, 10.0),
@@ -146,14 +145,13 @@ struct FootstepSettings {
              "LQR weight, footstep correction");
     f.Numbers("sagittal_error_weights", &S::sagittal_error_weights, Closed(0.0, 10.0),
               "(position, velocity) weights of the error the sagittal regulator descends");
-    f.Number("max_step_length_m", &S::max_step_length_m, OpenClosed(0.0, 1.0),
-             "bound on |u_x|");
+    f.Number("max_step_length_m", &S::max_step_length_m, OpenClosed(0.0, 1.0), "bound on |u_x|");
     f.Number("min_step_width_m", &S::min_step_width_m, Closed(0.0, 0.3),
              "the swing foot lands at least this far to its side");
     f.Number("max_step_width_m", &S::max_step_width_m, Closed(0.1, 1.0), "bound on |u_y|");
-    f.Invariant("max_step_width_m",
-                [](const S& s) { return s.max_step_width_m > s.min_step_width_m; },
-                "must be larger than min_step_width_m");
+    f.Invariant(
+        "max_step_width_m", [](const S& s) { return s.max_step_width_m > s.min_step_width_m; },
+        "must be larger than min_step_width_m");
   }
 };
 
@@ -219,8 +217,8 @@ struct PdSettings {
              Closed(0.0, 1.0), "low-pass time constant of the desired joint acceleration");
     f.Number("feedforward_scale", &S::feedforward_scale, Closed(0.0, 2.0),
              "factor on the feed-forward torque");
-    f.Number("damping_mode_kd_Nms_per_rad", &S::damping_mode_kd_Nms_per_rad,
-             Closed(0.0, 500.0), "joint damping after a fall or a fault");
+    f.Number("damping_mode_kd_Nms_per_rad", &S::damping_mode_kd_Nms_per_rad, Closed(0.0, 500.0),
+             "joint damping after a fall or a fault");
   }
 };
 

@@ -9,8 +9,8 @@ void FrameOrientationTask::Compute(robot::Kinematics& kinematics,
                                    Eigen::Ref<RowMajorMatrix> jacobian,
                                    Eigen::Ref<Eigen::VectorXd> target_velocity) {
   WriteSiteJacobian(kinematics, site_id_, true, jacobian);
-  const Eigen::Vector3d error = robot::QuaternionError(
-      kinematics.site_pose(site_id_).orientation_W(), target_orientation_W_);
+  const Eigen::Vector3d error =
+      robot::QuaternionError(kinematics.site_pose(site_id_).orientation_W(), target_orientation_W_);
   for (int axis = 0; axis < 3; ++axis) {
     target_velocity(axis) = target_angular_velocity_W_(axis) - gain_per_s(axis) * error(axis);
   }

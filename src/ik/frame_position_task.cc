@@ -5,8 +5,7 @@ namespace lipwalk::ik {
 FramePositionTask::FramePositionTask(int site_id, double weight, double gain_per_s)
     : Task("frame_position", 3, weight, gain_per_s), site_id_(site_id) {}
 
-void FramePositionTask::Compute(robot::Kinematics& kinematics,
-                                Eigen::Ref<RowMajorMatrix> jacobian,
+void FramePositionTask::Compute(robot::Kinematics& kinematics, Eigen::Ref<RowMajorMatrix> jacobian,
                                 Eigen::Ref<Eigen::VectorXd> target_velocity) {
   WriteSiteJacobian(kinematics, site_id_, false, jacobian);
   const Eigen::Vector3d error_W = target_position_W_ - kinematics.site_pose(site_id_).position_W;

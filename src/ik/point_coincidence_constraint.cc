@@ -18,8 +18,8 @@ void CheckBody(const robot::RobotModel& model, const BodyPoint& point) {
 
 BodyPoint SitePoint(const robot::RobotModel& model, int site_id) {
   if (site_id < 0 || site_id >= model.mj().nsite) {
-    throw InputError("ik point_coincidence: site id " + std::to_string(site_id) +
-                     " outside [0, " + std::to_string(model.mj().nsite) + ")");
+    throw InputError("ik point_coincidence: site id " + std::to_string(site_id) + " outside [0, " +
+                     std::to_string(model.mj().nsite) + ")");
   }
   BodyPoint point;
   point.body_id = model.mj().site_bodyid[site_id];

@@ -18,8 +18,7 @@ Eigen::VectorXd StandQpos(const robot::RobotModel& model) {
                                            model.nq());
 }
 
-JointPostureTask::JointPostureTask(const robot::RobotModel& model, double weight,
-                                   double gain_per_s)
+JointPostureTask::JointPostureTask(const robot::RobotModel& model, double weight, double gain_per_s)
     : Task("joint_posture", ActuatedDofs(model), weight, gain_per_s),
       model_(&model),
       target_qpos_(StandQpos(model)) {}

@@ -111,8 +111,7 @@ struct QpInverseKinematics::WalkingSets {
   IkSolver double_support;
 };
 
-QpInverseKinematics::QpInverseKinematics(const robot::RobotModel& model,
-                                         const IkSettings& settings)
+QpInverseKinematics::QpInverseKinematics(const robot::RobotModel& model, const IkSettings& settings)
     : settings_(settings), nominal_qpos_(StandQpos(model)) {
   if (!(settings.dt_s > 0.0)) throw InputError("ik: dt_s must be positive");
   sets_ = std::make_unique<WalkingSets>(model, settings);
@@ -127,9 +126,9 @@ const qp::DenseQpProblem& QpInverseKinematics::last_problem(bool double_support)
   return double_support ? sets_->double_support.problem() : sets_->single_support.problem();
 }
 
-const IkResult& QpInverseKinematics::Solve(robot::Kinematics& kinematics,
-                                           const IkTargets& targets,
-                                           const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
+const IkResult& QpInverseKinematics::Solve(
+    robot::Kinematics& kinematics, const IkTargets& targets,
+    const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
   IkSolver& solver = sets_->Prepare(targets);
   const qp::QpResult qp_result = solver.Solve(kinematics, qpos_reference);
   result_.status = qp_result.status;

@@ -47,9 +47,9 @@ struct IkSettings {
   TaskWeight torso_orientation{100.0, 20.0};
   TaskWeight swing_position{100.0, 30.0};
   TaskWeight swing_orientation{30.0, 20.0};
-  TaskWeight posture{0.01, 5.0};       // every actuated joint toward its nominal angle
-  TaskWeight arm_posture{1.0, 5.0};    // the arms, held at their nominal angles
-  double damping = 1e-3;               // Tikhonov term on qdot_d
+  TaskWeight posture{0.01, 5.0};     // every actuated joint toward its nominal angle
+  TaskWeight arm_posture{1.0, 5.0};  // the arms, held at their nominal angles
+  double damping = 1e-3;             // Tikhonov term on qdot_d
   int max_qp_iterations = 200;
 
   // dt_s is not a key: the controller sets it from the one control period.
@@ -58,8 +58,7 @@ struct IkSettings {
     using S = IkSettings;
     f.Section("com_height", &S::com_height, "CoM height over the stance foot");
     f.Section("com_horizontal", &S::com_horizontal, "CoM horizontal, walking");
-    f.Section("com_horizontal_standing", &S::com_horizontal_standing,
-              "CoM horizontal, standing");
+    f.Section("com_horizontal_standing", &S::com_horizontal_standing, "CoM horizontal, standing");
     f.Section("torso_orientation", &S::torso_orientation, "torso upright, along the heading");
     f.Section("swing_position", &S::swing_position, "swing foot position");
     f.Section("swing_orientation", &S::swing_orientation, "swing foot orientation");

@@ -64,7 +64,8 @@ class Task {
 
   // The task-space quantity J differentiates (value_size() numbers; for the tests).
   virtual int value_size() const { return rows(); }
-  virtual void Value(const robot::Kinematics& kinematics, Eigen::Ref<Eigen::VectorXd> value) const = 0;
+  virtual void Value(const robot::Kinematics& kinematics,
+                     Eigen::Ref<Eigen::VectorXd> value) const = 0;
   // The change (rows) that takes `from` to `to`: plain subtraction unless overridden.
   virtual void ValueDifference(const Eigen::Ref<const Eigen::VectorXd>& to,
                                const Eigen::Ref<const Eigen::VectorXd>& from,

@@ -42,9 +42,9 @@ IkTermCatalog EveryTaskAndConstraintType(const robot::RobotModel& model, double 
 
   catalog.constraints.push_back(
       std::make_unique<FrameContactConstraint>(model, model.sole_site(Side::kLeft)));
-  catalog.constraints.push_back(std::make_unique<PassiveJointConstraint>(
-      std::vector<robot::JointIndex>{model.leg(Side::kLeft, robot::kAnklePitch),
-                                     model.leg(Side::kLeft, robot::kAnkleRoll)}));
+  catalog.constraints.push_back(
+      std::make_unique<PassiveJointConstraint>(std::vector<robot::JointIndex>{
+          model.leg(Side::kLeft, robot::kAnklePitch), model.leg(Side::kLeft, robot::kAnkleRoll)}));
   catalog.constraints.push_back(std::make_unique<JointLimitConstraint>(model, dt_s));
   // A rod from the thigh to the foot of the free leg, as a closed chain would have it.
   BodyPoint thigh{m.jnt_bodyid[model.leg(Side::kRight, robot::kHipPitch).joint_id],

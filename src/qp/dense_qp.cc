@@ -41,16 +41,11 @@ bool AllFinite(const Eigen::DenseBase<Derived>& values) {
 
 const char* ToString(QpStatus status) {
   switch (status) {
-    case QpStatus::kSolved:
-      return "solved";
-    case QpStatus::kInfeasible:
-      return "infeasible";
-    case QpStatus::kIterationLimit:
-      return "iteration_limit";
-    case QpStatus::kNonConvex:
-      return "non_convex";
-    case QpStatus::kInvalidInput:
-      return "invalid_input";
+    case QpStatus::kSolved: return "solved";
+    case QpStatus::kInfeasible: return "infeasible";
+    case QpStatus::kIterationLimit: return "iteration_limit";
+    case QpStatus::kNonConvex: return "non_convex";
+    case QpStatus::kInvalidInput: return "invalid_input";
   }
   return "unknown";
 }
@@ -126,8 +121,7 @@ int DenseQpSolver::RowCode(int row, bool upper_side) const {
 double DenseQpSolver::Rhs(const DenseQpProblem& problem, int code) const {
   const Constraint constraint = Decode(code);
   switch (constraint.kind) {
-    case Kind::kEquality:
-      return problem.eq_rhs(constraint.index);
+    case Kind::kEquality: return problem.eq_rhs(constraint.index);
     case Kind::kBound:
       return constraint.sign > 0.0 ? problem.lower(constraint.index)
                                    : -problem.upper(constraint.index);
@@ -141,12 +135,9 @@ double DenseQpSolver::Rhs(const DenseQpProblem& problem, int code) const {
 double DenseQpSolver::NormalNorm(int code) const {
   const Constraint constraint = Decode(code);
   switch (constraint.kind) {
-    case Kind::kEquality:
-      return eq_norms_(constraint.index);
-    case Kind::kBound:
-      return 1.0;
-    case Kind::kRow:
-      return row_norms_(constraint.index);
+    case Kind::kEquality: return eq_norms_(constraint.index);
+    case Kind::kBound: return 1.0;
+    case Kind::kRow: return row_norms_(constraint.index);
   }
   return 1.0;
 }
@@ -155,12 +146,8 @@ double DenseQpSolver::Residual(const DenseQpProblem& problem, int code) const {
   const Constraint constraint = Decode(code);
   double value = 0.0;
   switch (constraint.kind) {
-    case Kind::kEquality:
-      value = problem.eq_matrix.row(constraint.index).dot(x_);
-      break;
-    case Kind::kBound:
-      value = constraint.sign * x_(constraint.index);
-      break;
+    case Kind::kEquality: value = problem.eq_matrix.row(constraint.index).dot(x_); break;
+    case Kind::kBound: value = constraint.sign * x_(constraint.index); break;
     case Kind::kRow:
       value = constraint.sign * problem.ineq_matrix.row(constraint.index).dot(x_);
       break;
@@ -393,15 +380,9 @@ void DenseQpSolver::ExportMultipliers() {
     const Constraint constraint = Decode(working_codes_[k]);
     const double multiplier = -constraint.sign * working_multipliers_(k);
     switch (constraint.kind) {
-      case Kind::kEquality:
-        eq_multipliers_(constraint.index) = multiplier;
-        break;
-      case Kind::kBound:
-        bound_multipliers_(constraint.index) = multiplier;
-        break;
-      case Kind::kRow:
-        ineq_multipliers_(constraint.index) = multiplier;
-        break;
+      case Kind::kEquality: eq_multipliers_(constraint.index) = multiplier; break;
+      case Kind::kBound: bound_multipliers_(constraint.index) = multiplier; break;
+      case Kind::kRow: ineq_multipliers_(constraint.index) = multiplier; break;
     }
   }
 }

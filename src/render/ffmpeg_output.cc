@@ -15,8 +15,9 @@ namespace {
 std::string RequireFfmpeg() {
   std::string ffmpeg = FindOnPath("ffmpeg");
   if (ffmpeg.empty()) {
-    throw RunError("ffmpeg is not installed (not found on PATH): it encodes the frames; install "
-                   "the Debian package ffmpeg (scripts/install-deps.sh does)");
+    throw RunError(
+        "ffmpeg is not installed (not found on PATH): it encodes the frames; install "
+        "the Debian package ffmpeg (scripts/install-deps.sh does)");
   }
   return ffmpeg;
 }
@@ -121,7 +122,8 @@ void Mp4Writer::Finish() {
     throw RunError(problem + " while writing '" + path_ + "'");
   }
   std::filesystem::rename(partial_, path_, error);
-  if (error) throw RunError("cannot rename '" + partial_ + "' to '" + path_ + "': " + error.message());
+  if (error)
+    throw RunError("cannot rename '" + partial_ + "' to '" + path_ + "': " + error.message());
 }
 
 void WritePng(const std::string& path, int width, int height,
@@ -147,7 +149,8 @@ void WritePng(const std::string& path, int width, int height,
                    (problem.empty() ? std::string("ffmpeg did not take the image") : problem));
   }
   std::filesystem::rename(partial, path, error);
-  if (error) throw RunError("cannot rename '" + partial + "' to '" + path + "': " + error.message());
+  if (error)
+    throw RunError("cannot rename '" + partial + "' to '" + path + "': " + error.message());
 }
 
 }  // namespace lipwalk::render

@@ -13,8 +13,8 @@ std::string GlfwErrorText() {
   const char* description = nullptr;
   const int code = glfwGetError(&description);
   if (code == GLFW_NO_ERROR) return "no GLFW error reported";
-  return std::string(description != nullptr ? description : "unknown GLFW error") + " (GLFW error " +
-         std::to_string(code) + ")";
+  return std::string(description != nullptr ? description : "unknown GLFW error") +
+         " (GLFW error " + std::to_string(code) + ")";
 }
 
 }  // namespace
@@ -38,7 +38,8 @@ GlWindow::GlWindow(const WindowOptions& options, const std::string& what) {
   glfwWindowHint(GLFW_VISIBLE, options.visible ? GLFW_TRUE : GLFW_FALSE);
   glfwWindowHint(GLFW_DOUBLEBUFFER, GLFW_TRUE);
   glfwWindowHint(GLFW_SAMPLES, options.visible ? 4 : 0);  // offscreen: MuJoCo's own multisampling
-  window_ = glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
+  window_ =
+      glfwCreateWindow(options.width, options.height, options.title.c_str(), nullptr, nullptr);
   if (window_ == nullptr && options.visible) {
     glfwWindowHint(GLFW_SAMPLES, 0);  // some virtual displays offer no multisampled visual
     window_ =

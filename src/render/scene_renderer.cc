@@ -32,7 +32,7 @@ SceneRenderer::SceneRenderer(const robot::RobotModel& model, bool offscreen)
   camera_.type = mjCAMERA_TRACKING;
   camera_.trackbodyid = model.torso_body();
   camera_.distance = 3.2;
-  camera_.azimuth = 135.0;   // in front of the robot and to its right (it walks along +x)
+  camera_.azimuth = 135.0;  // in front of the robot and to its right (it walks along +x)
   camera_.elevation = -12.0;
 }
 

@@ -42,8 +42,8 @@ std::string Format(const char* format, double a, double b = 0.0) {
 
 // The renderer's own copy of the model: the geometry of the simulated world.
 robot::RobotModel LoadRenderModel(const sim::WalkConfig& scenario) {
-  return robot::RobotModel::Load(
-      scenario.sim.model.empty() ? robot::RobotModel::DefaultScenePath() : scenario.sim.model);
+  return robot::RobotModel::Load(scenario.sim.model.empty() ? robot::RobotModel::DefaultScenePath()
+                                                            : scenario.sim.model);
 }
 
 // The session's scenario: the world of the configuration, the first command, no end; the keys
@@ -64,10 +64,11 @@ class Viewer {
       : options_(options),
         scenario_(InteractiveScenario(options.scenario)),
         render_model_(LoadRenderModel(options.scenario)),
-        window_(WindowOptions{options.width, options.height,
-                              "lipwalk view: arrows command, P push, Space pause, R reset, Esc quit",
-                              true},
-                "lipwalk view"),
+        window_(
+            WindowOptions{options.width, options.height,
+                          "lipwalk view: arrows command, P push, Space pause, R reset, Esc quit",
+                          true},
+            "lipwalk view"),
         renderer_(render_model_, /*offscreen=*/false) {
     glfwSetWindowUserPointer(window_.get(), this);
     glfwSetKeyCallback(window_.get(), [](GLFWwindow* window, int key, int, int action, int mods) {
@@ -180,8 +181,8 @@ void Viewer::Draw(const mjrRect& viewport) {
                  Format("%+.2f, %+.2f m/s", telemetry.command_applied.vx_mps,
                         telemetry.command_applied.vy_mps) +
                  "\n" + Format("%+.2f, %+.2f m/s", filtered_velocity_.x(), filtered_velocity_.y()) +
-                 "\n" + robot::SideName(telemetry.stance) + "\n" +
-                 std::to_string(telemetry.steps) + "\n" + status;
+                 "\n" + robot::SideName(telemetry.stance) + "\n" + std::to_string(telemetry.steps) +
+                 "\n" + status;
   OverlayText keys;
   keys.corner = mjGRID_BOTTOMLEFT;
   keys.labels = "Up / Down\nLeft / Right\nP / Shift+P\nSpace\nR\nEsc";
@@ -207,8 +208,8 @@ void Viewer::OnKey(int key, int action, int mods) {
     case GLFW_KEY_P:
       if (action == GLFW_PRESS) {
         const double force_y_N = (mods & GLFW_MOD_SHIFT) ? -kPushForce_N : kPushForce_N;
-        session_->schedule().AddPush(sim::Disturbance{
-            session_->time_s(), {0.0, force_y_N, 0.0}, kPushDuration_s});
+        session_->schedule().AddPush(
+            sim::Disturbance{session_->time_s(), {0.0, force_y_N, 0.0}, kPushDuration_s});
         push_until_s_ = session_->time_s() + kPushDuration_s;
       }
       break;
@@ -221,11 +222,8 @@ void Viewer::OnKey(int key, int action, int mods) {
     case GLFW_KEY_R:
       if (action == GLFW_PRESS) Reset();
       break;
-    case GLFW_KEY_ESCAPE:
-      glfwSetWindowShouldClose(window_.get(), GLFW_TRUE);
-      break;
-    default:
-      break;
+    case GLFW_KEY_ESCAPE: glfwSetWindowShouldClose(window_.get(), GLFW_TRUE); break;
+    default: break;
   }
   // Commands stay on the 0.05 grid despite floating-point sums.
   command_.vx_mps = std::round(command_.vx_mps / kCommandStep_mps) * kCommandStep_mps;

@@ -62,9 +62,8 @@ Eigen::Vector3d Kinematics::com_velocity_W() const {
 FramePose Kinematics::site_pose(int site_id) const {
   FramePose pose;
   pose.position_W = Eigen::Map<const Eigen::Vector3d>(data_.mj().site_xpos + 3 * site_id);
-  pose.rotation_W =
-      Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(data_.mj().site_xmat +
-                                                                     9 * site_id);
+  pose.rotation_W = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(
+      data_.mj().site_xmat + 9 * site_id);
   return pose;
 }
 
@@ -112,8 +111,8 @@ Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& poin
   return about_com + mass * (com_position_W() - point_W).cross(com_velocity_W());
 }
 
-const Eigen::VectorXd& Kinematics::InverseDynamics(
-    const Eigen::Ref<const Eigen::VectorXd>& qacc, Armature armature) {
+const Eigen::VectorXd& Kinematics::InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& qacc,
+                                                   Armature armature) {
   const mjModel& m = model_->mj();
   mjData& d = data_.mj();
   Eigen::Map<Eigen::VectorXd>(d.qacc, m.nv) = qacc;

@@ -71,9 +71,9 @@ class Kinematics {
   Eigen::VectorXd qvel_;
   Jacobian3 com_jacobian_;
   bool com_jacobian_valid_ = false;
-  std::vector<Jacobian6> site_jacobians_;   // one per site of the model
-  std::vector<char> site_jacobian_valid_;   // for the state of the last Update()
-  Eigen::VectorXd generalized_force_;  // InverseDynamics' result
+  std::vector<Jacobian6> site_jacobians_;  // one per site of the model
+  std::vector<char> site_jacobian_valid_;  // for the state of the last Update()
+  Eigen::VectorXd generalized_force_;      // InverseDynamics' result
   int root_body_;
   Eigen::Matrix<double, 6, 1> momentum_ = Eigen::Matrix<double, 6, 1>::Zero();  // ang at c0; lin
 };

@@ -4,8 +4,8 @@
 #include <filesystem>
 #include <sstream>
 
-#include "common/error.h"
 #include "common/data_dir.h"
+#include "common/error.h"
 
 namespace lipwalk::robot {
 namespace {
@@ -31,8 +31,8 @@ JointIndex MakeJointIndex(const mjModel* model, const std::string& name, const s
   index.position_min_rad = model->jnt_range[2 * index.joint_id];
   index.position_max_rad = model->jnt_range[2 * index.joint_id + 1];
   index.torque_limit_Nm = model->actuator_ctrlrange[2 * index.actuator_id + 1];
-  const int numeric = RequireId(model, mjOBJ_NUMERIC, "velocity_limit:" + name, path,
-                                "custom numeric");
+  const int numeric =
+      RequireId(model, mjOBJ_NUMERIC, "velocity_limit:" + name, path, "custom numeric");
   index.velocity_limit_radps = model->numeric_data[model->numeric_adr[numeric]];
   if (!(index.velocity_limit_radps > 0.0) || !(index.torque_limit_Nm > 0.0)) {
     throw InputError("model file '" + path + "': joint '" + name +
@@ -43,9 +43,7 @@ JointIndex MakeJointIndex(const mjModel* model, const std::string& name, const s
 
 }  // namespace
 
-std::string RobotModel::DefaultScenePath() {
-  return (DataDir() / "models" / "scene.xml").string();
-}
+std::string RobotModel::DefaultScenePath() { return (DataDir() / "models" / "scene.xml").string(); }
 
 RobotModel RobotModel::Load(const std::string& path) {
   if (!std::filesystem::is_regular_file(path)) {

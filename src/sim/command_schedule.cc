@@ -27,14 +27,13 @@ const CommandSegment& CommandSchedule::SegmentAt(double t_s) const {
 Eigen::Vector3d CommandSchedule::PushAt(double t_s) const {
   Eigen::Vector3d force = Eigen::Vector3d::Zero();
   for (const Disturbance& push : pushes_) {
-    if (t_s >= push.t_s && t_s < push.t_s + push.duration_s) force += Eigen::Vector3d(push.force_N[0], push.force_N[1], push.force_N[2]);
+    if (t_s >= push.t_s && t_s < push.t_s + push.duration_s)
+      force += Eigen::Vector3d(push.force_N[0], push.force_N[1], push.force_N[2]);
   }
   return force;
 }
 
-bool CommandSchedule::StopDue(double t_s) const {
-  return has_stop_ && t_s >= stop_from_s_;
-}
+bool CommandSchedule::StopDue(double t_s) const { return has_stop_ && t_s >= stop_from_s_; }
 
 void CommandSchedule::AddPush(const Disturbance& push) {
   if (push_target_ == nullptr) throw InputError("a push needs a simulated robot");

@@ -77,9 +77,8 @@ void MujocoRobot::AddNoise() {
   const double ey = noise_.imu_tilt_rad * normal_(noise_rng_);
   const Eigen::Vector3d tilt(ex, ey, 0.0);
   if (tilt.norm() > 0.0) {
-    out.imu_orientation_W =
-        Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())) *
-        out.imu_orientation_W;
+    out.imu_orientation_W = Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())) *
+                            out.imu_orientation_W;
   }
   for (int i = 0; i < 3; ++i) {
     out.imu_angular_velocity_B(i) += noise_.gyro_radps * normal_(noise_rng_);

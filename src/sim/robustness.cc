@@ -33,8 +33,7 @@ Eigen::Vector3d PushDirection(const std::string& direction) {
   throw InputError("push direction '" + direction + "': expected +x, -x, +y or -y");
 }
 
-WalkConfig PushScenario(const WalkConfig& base, const PushSweep& sweep,
-                        const PushTrial& trial) {
+WalkConfig PushScenario(const WalkConfig& base, const PushSweep& sweep, const PushTrial& trial) {
   WalkConfig scenario = base;
   const Eigen::Vector3d force_N =
       PushDirection(trial.direction) * (trial.impulse_Ns / sweep.push_duration_s);

@@ -18,7 +18,7 @@ namespace lipwalk::sim {
 struct PushTrial {
   std::string direction;  // "+x", "-x", "+y", "-y"
   double impulse_Ns = 0.0;
-  int index = 0;          // trial number within its (direction, impulse) cell
+  int index = 0;  // trial number within its (direction, impulse) cell
   double push_time_s = 0.0;
 };
 
@@ -29,7 +29,7 @@ struct PushSweep {
   double settle_s = 6.0;        // walking before the push window
   double phase_window_s = 0.6;  // the push starts uniformly in [settle_s, settle_s + window)
   double push_duration_s = 0.1;
-  double survive_s = 4.0;       // after the end of the push
+  double survive_s = 4.0;  // after the end of the push
 };
 
 // The trials in a fixed order (direction, impulse, trial), push times drawn from `rng` in that
@@ -40,8 +40,7 @@ std::vector<PushTrial> MakePushTrials(const PushSweep& sweep, std::mt19937_64& r
 Eigen::Vector3d PushDirection(const std::string& direction);
 
 // The base scenario with the trial's push and duration.
-WalkConfig PushScenario(const WalkConfig& base, const PushSweep& sweep,
-                        const PushTrial& trial);
+WalkConfig PushScenario(const WalkConfig& base, const PushSweep& sweep, const PushTrial& trial);
 
 struct WalkJob {
   WalkConfig scenario;

@@ -12,7 +12,7 @@ constexpr double kFallTorsoHeight_m = 0.55;
 constexpr double kFallTiltCos = 0.6427876;  // torso z axis more than 50 deg from vertical
 constexpr double kDampingAfterFall_s = 0.5;
 constexpr double kLateralErrorFrom_s = 10.0;  // the mean lateral error skips the start-up
-constexpr double kSamplePeriod_s = 0.01;  // of the velocity samples
+constexpr double kSamplePeriod_s = 0.01;      // of the velocity samples
 
 }  // namespace
 

@@ -27,27 +27,23 @@ void AddBaseAndCommandColumns(std::vector<LogColumn>* c) {
   c->push_back(Column("base_yaw", [](const LogRow& r) { return r.base_yaw_rad; }));
   for (int axis = 0; axis < 2; ++axis) {
     const std::string name = std::string("base_v") + "xy"[axis];
-    c->push_back(Column(name, [axis](const LogRow& r) {
-      return r.tick.base.linear_velocity_W(axis);
-    }));
+    c->push_back(
+        Column(name, [axis](const LogRow& r) { return r.tick.base.linear_velocity_W(axis); }));
   }
   c->push_back(Column("com_x", [](const LogRow& r) { return r.com_W.x(); }));
   c->push_back(Column("com_y", [](const LogRow& r) { return r.com_W.y(); }));
   c->push_back(Column("com_z", [](const LogRow& r) { return r.com_W.z(); }));
   c->push_back(Column("cmd_vx", [](const LogRow& r) { return r.tick.command.vx_mps; }));
   c->push_back(Column("cmd_vy", [](const LogRow& r) { return r.tick.command.vy_mps; }));
-  c->push_back(Column("cmd_applied_vx", [](const LogRow& r) {
-    return T(r).command_applied.vx_mps;
-  }));
-  c->push_back(Column("cmd_applied_vy", [](const LogRow& r) {
-    return T(r).command_applied.vy_mps;
-  }));
+  c->push_back(
+      Column("cmd_applied_vx", [](const LogRow& r) { return T(r).command_applied.vx_mps; }));
+  c->push_back(
+      Column("cmd_applied_vy", [](const LogRow& r) { return T(r).command_applied.vy_mps; }));
 }
 
 void AddFootstepColumns(std::vector<LogColumn>* c) {
-  c->push_back(Column("stance", [](const LogRow& r) {
-    return T(r).stance == robot::Side::kLeft ? 'L' : 'R';
-  }));
+  c->push_back(Column(
+      "stance", [](const LogRow& r) { return T(r).stance == robot::Side::kLeft ? 'L' : 'R'; }));
   c->push_back(Column("mode", [](const LogRow& r) { return static_cast<int>(T(r).mode); }));
   c->push_back(Column("steps", [](const LogRow& r) { return T(r).steps; }));
   c->push_back(Column("lateral_error", [](const LogRow& r) { return T(r).last_error_y.norm(); }));
@@ -90,12 +86,10 @@ void AddPushSwingAndHeadingColumns(std::vector<LogColumn>* c) {
     return std::asin(std::clamp(-r.base_rotation_W(2, 0), -1.0, 1.0));
   }));
   c->push_back(Column("heading", [](const LogRow& r) { return T(r).heading_rad; }));
-  c->push_back(Column("cmd_yaw_rate", [](const LogRow& r) {
-    return r.tick.command.yaw_rate_radps;
-  }));
-  c->push_back(Column("cmd_applied_yaw_rate", [](const LogRow& r) {
-    return T(r).command_applied.yaw_rate_radps;
-  }));
+  c->push_back(
+      Column("cmd_yaw_rate", [](const LogRow& r) { return r.tick.command.yaw_rate_radps; }));
+  c->push_back(Column("cmd_applied_yaw_rate",
+                      [](const LogRow& r) { return T(r).command_applied.yaw_rate_radps; }));
   c->push_back(Column("stance_foot_yaw", [](const LogRow& r) {
     const int sole = r.model.sole_site(T(r).stance);
     return robot::YawOf(r.controller.kinematics().site_pose(sole).rotation_W);
@@ -145,9 +139,8 @@ const std::vector<LogColumn>& LogColumns() {
   return columns;
 }
 
-WalkLog::WalkLog(const std::filesystem::path& final_path,
-                 const robot::RobotModel& controller_model, double log_rate_hz,
-                 double control_dt_s)
+WalkLog::WalkLog(const std::filesystem::path& final_path, const robot::RobotModel& controller_model,
+                 double log_rate_hz, double control_dt_s)
     : final_path_(final_path),
       partial_path_(final_path.string() + ".partial"),
       model_(&controller_model),
@@ -163,7 +156,11 @@ void WalkLog::AfterTick(const TickContext& tick) {
   if (tick.index % log_every_ != 0) return;
   const control::WalkingController& controller = *tick.controller;
   const Eigen::Matrix3d base_rotation_W = tick.base.orientation_W.toRotationMatrix();
-  const LogRow row{tick, controller, *model_, base_rotation_W, robot::YawOf(base_rotation_W),
+  const LogRow row{tick,
+                   controller,
+                   *model_,
+                   base_rotation_W,
+                   robot::YawOf(base_rotation_W),
                    controller.kinematics().com_position_W()};
   bool first = true;
   for (const LogColumn& column : LogColumns()) {

@@ -5,8 +5,7 @@
 
 namespace lipwalk::sim {
 
-WalkLoop::WalkLoop(WalkBackend& robot, control::WalkingController& controller,
-                   double control_dt_s)
+WalkLoop::WalkLoop(WalkBackend& robot, control::WalkingController& controller, double control_dt_s)
     : robot_(&robot), controller_(&controller), control_dt_s_(control_dt_s) {
   parts_.reserve(8);
   tick_.base = robot.base_state();

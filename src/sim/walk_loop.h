@@ -1,10 +1,10 @@
 #pragma once
 // The closed loop, one control tick at a time, over a WalkBackend (control::RobotInterface plus
 // the base's state for the judge and the log): Read() -> the parts before the step -> controller
-// Step() -> Write() -> the parts after the tick. The loop knows nothing of MuJoCo, schedules, falls or logs: those
-// are LoopParts (command_schedule.h, measurement_fault.h, walk_judge.h, walk_log.h, ...), called
-// in the order they were added. A hardware backend (Read() waits for the robot's next sample,
-// Write() sends the torques) runs in the same loop.
+// Step() -> Write() -> the parts after the tick. The loop knows nothing of MuJoCo, schedules, falls
+// or logs: those are LoopParts (command_schedule.h, measurement_fault.h, walk_judge.h, walk_log.h,
+// ...), called in the order they were added. A hardware backend (Read() waits for the robot's next
+// sample, Write() sends the torques) runs in the same loop.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -36,14 +36,14 @@ class WalkBackend : public control::RobotInterface {
 // or replace the measurement the controller gets; parts after it read everything (and may act
 // on the controller: the judge's damping mode after a fall).
 struct TickContext {
-  long index = 0;     // ticks since the start, 0-based
-  double t_s = 0.0;   // the time of the measurement read this tick
+  long index = 0;                                     // ticks since the start, 0-based
+  double t_s = 0.0;                                   // the time of the measurement read this tick
   const control::Measurement* measurement = nullptr;  // what the controller gets
   control::WalkCommand command;  // the schedule's command (before the controller's envelope)
   Eigen::Vector3d push_W_N = Eigen::Vector3d::Zero();  // an external force on the torso (sim)
-  const control::TorqueCommand* torque = nullptr;       // after the step
-  double controller_s = 0.0;  // wall time of the controller's Step()
-  BaseState base;             // after Write()
+  const control::TorqueCommand* torque = nullptr;      // after the step
+  double controller_s = 0.0;                           // wall time of the controller's Step()
+  BaseState base;                                      // after Write()
   control::WalkingController* controller = nullptr;
 };
 

@@ -79,7 +79,7 @@ class WalkSession {
   MeasurementFaultInjector fault_;
   CommandSchedule schedule_;
   WalkJudge judge_;
-  std::unique_ptr<WalkLog> log_;  // with out_dir
+  std::unique_ptr<WalkLog> log_;    // with out_dir
   std::unique_ptr<TickHook> hook_;  // with options.on_tick
   ConsoleMessages console_;
   long total_ticks_;

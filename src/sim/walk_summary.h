@@ -32,7 +32,7 @@ struct SegmentResult {
 
 struct WalkSummary {
   bool fell = false;
-  bool stopped = false;  // a requested stop ended in stepping in place at zero command
+  bool stopped = false;       // a requested stop ended in stepping in place at zero command
   double fall_time_s = -1.0;  // < 0: no fall
   double duration_s = 0.0;    // simulated time actually run
   int steps = 0;

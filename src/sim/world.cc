@@ -106,8 +106,8 @@ void FillTerrain(const WalkConfig& config, int terrain_geom, robot::RobotModel* 
   const Terrain& terrain = config.world.terrain;
   mjModel& m = world->mutable_mj();
   if (terrain_geom < 0 || m.geom_type[terrain_geom] != mjGEOM_HFIELD) {
-    throw InputError("model file '" + world->path() +
-                     "': world.terrain.kind " + config::ToString(terrain.kind) +
+    throw InputError("model file '" + world->path() + "': world.terrain.kind " +
+                     config::ToString(terrain.kind) +
                      " needs a height field geom named 'terrain' (use models/scene_terrain.xml)");
   }
   const TerrainHeights heights(m, terrain_geom, terrain, config.sim.seed);

@@ -24,8 +24,7 @@ SwingSample SwingTrajectory::Evaluate(double t_s) const {
   const double b = Bezier(kSmoothstepControl, s);
   sample.position_W.head<2>() = (1.0 - b) * start_xy + b * target_xy_W;
   sample.velocity_W.head<2>() = travel_xy * (Bezier(kSmoothstepControl, s, 1) * ds_dt);
-  sample.acceleration_W.head<2>() =
-      travel_xy * (Bezier(kSmoothstepControl, s, 2) * ds_dt * ds_dt);
+  sample.acceleration_W.head<2>() = travel_xy * (Bezier(kSmoothstepControl, s, 2) * ds_dt * ds_dt);
 
   // Vertical: two quintic segments, each flat (zero velocity and acceleration) at its ends, so
   // the apex is the maximum (for a clearance above both ends) and the profile is C2 across it.

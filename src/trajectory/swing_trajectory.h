@@ -80,7 +80,7 @@ struct SwingSample {
 // One swing, lift-off to touchdown. Retargeting is assigning target_xy_W (or landing_z_m) before
 // the next Evaluate; the other fields are fixed at lift-off.
 struct SwingTrajectory {
-  Eigen::Vector3d liftoff_W = Eigen::Vector3d::Zero();  // the sole where the swing starts
+  Eigen::Vector3d liftoff_W = Eigen::Vector3d::Zero();    // the sole where the swing starts
   Eigen::Vector2d target_xy_W = Eigen::Vector2d::Zero();  // where it lands [u_x, u_y]
   // Height of the sole above the floor at mid-swing (s = 1/2), where the vertical velocity is 0.
   double clearance_m = 0.1;

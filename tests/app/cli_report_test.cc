@@ -2,11 +2,11 @@
 // for a missing folder or an unknown experiment, and the plots + report.md of a short real walk
 // (skipped, with a message, when /usr/bin/python3 has no matplotlib).
 
-#include "../common/run_command.h"
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <sys/wait.h>
 #include <unistd.h>
+#include <nlohmann/json.hpp>
+#include "../common/run_command.h"
 
 #include <cstdio>
 #include <cstdlib>
@@ -31,7 +31,8 @@ fs::path TempDir(const std::string& stem) {
 }
 
 bool PlottingAvailable() {
-  return lipwalk::testing::RunCommand("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null").exit_code == 0;
+  return lipwalk::testing::RunCommand("/usr/bin/python3 -c 'import matplotlib, numpy' >/dev/null")
+             .exit_code == 0;
 }
 
 TEST(ReportCommand, MissingFolderFailsWithAClearMessage) {
@@ -70,8 +71,8 @@ TEST(ReportCommand, ShortRealRunGetsItsPlotsAndReport) {
   ASSERT_TRUE(walk.exit_code == 0 || walk.exit_code == 3) << walk.err;  // a fall still logs
   const Outcome report = RunLipwalk("report " + dir.string());
   ASSERT_EQ(report.exit_code, 0) << report.err << report.out;
-  for (const char* png : {"velocity.png", "phase_portraits.png", "lateral_lip.png",
-                          "footsteps.png", "torques.png"}) {
+  for (const char* png :
+       {"velocity.png", "phase_portraits.png", "lateral_lip.png", "footsteps.png", "torques.png"}) {
     const fs::path path = dir / "plots" / png;
     ASSERT_TRUE(fs::is_regular_file(path)) << path;
     std::ifstream file(path, std::ios::binary);
@@ -83,8 +84,8 @@ TEST(ReportCommand, ShortRealRunGetsItsPlotsAndReport) {
   std::ifstream markdown(dir / "report.md");
   std::stringstream text;
   text << markdown.rdbuf();
-  for (const char* png : {"velocity.png", "phase_portraits.png", "lateral_lip.png",
-                          "footsteps.png", "torques.png"}) {
+  for (const char* png :
+       {"velocity.png", "phase_portraits.png", "lateral_lip.png", "footsteps.png", "torques.png"}) {
     EXPECT_NE(text.str().find(std::string("](plots/") + png + ")"), std::string::npos) << png;
   }
   EXPECT_NE(text.str().find("| steps |"), std::string::npos) << "the summary.json table";

@@ -17,8 +17,8 @@ namespace fs = std::filesystem;
 using lipwalk::testing::RunLipwalk;
 
 fs::path TempDir(const std::string& name) {
-  const fs::path dir = fs::temp_directory_path() /
-                       ("lipwalk_cli_walk_" + name + "_" + std::to_string(::getpid()));
+  const fs::path dir =
+      fs::temp_directory_path() / ("lipwalk_cli_walk_" + name + "_" + std::to_string(::getpid()));
   fs::remove_all(dir);
   fs::create_directories(dir);
   return dir;
@@ -31,9 +31,9 @@ fs::path WriteFile(const fs::path& dir, const std::string& name, const std::stri
 
 struct BadInput {
   const char* name;
-  std::string yaml;         // the configuration file's text (empty: use `args` only)
-  std::string args;         // extra flags
-  std::string expected;     // in the message
+  std::string yaml;      // the configuration file's text (empty: use `args` only)
+  std::string args;      // extra flags
+  std::string expected;  // in the message
   int exit_code;
 };
 
@@ -58,8 +58,7 @@ INSTANTIATE_TEST_SUITE_P(
     Cases, WalkBadInputTest,
     ::testing::Values(
         BadInput{"MalformedYaml", "sim: {duration_s: 3\n", "", "bad.yaml", 2},
-        BadInput{"UnknownKey", "gait:\n  step_tme_s: 0.3\n", "", "gait.step_tme_s: unknown key",
-                 2},
+        BadInput{"UnknownKey", "gait:\n  step_tme_s: 0.3\n", "", "gait.step_tme_s: unknown key", 2},
         BadInput{"WrongType", "sim:\n  duration_s: abc\n", "", "sim.duration_s", 2},
         BadInput{"OutOfRange", "gait:\n  step_time_s: 0.9\n", "", "out of range", 2},
         BadInput{"YawRateOutOfRange", "command:\n  - {t_s: 0, yaw_rate_radps: 3}\n", "",
@@ -69,7 +68,8 @@ INSTANTIATE_TEST_SUITE_P(
         BadInput{"BrokenModel", "", "--set sim.model=/etc/hostname --duration 1",
                  "could not be loaded", 2},
         BadInput{"UnknownOverride", "", "--set gait.nope=1", "gait.nope", 2},
-        BadInput{"NegativeDuration", "", "--duration -3", "--duration: -3 is out of range: must be > 0", 2},
+        BadInput{"NegativeDuration", "", "--duration -3",
+                 "--duration: -3 is out of range: must be > 0", 2},
         BadInput{"UnknownFlag", "", "--bogus", "--bogus", 2}),
     [](const ::testing::TestParamInfo<BadInput>& info) { return info.param.name; });
 
@@ -88,9 +88,9 @@ TEST(WalkCommandTest, WritesTheThreeOutputsAndTheSummaryOnStdout) {
     EXPECT_TRUE(fs::exists(dir / name)) << name;
   }
   // The effective configuration loads back as a configuration.
-  const auto again = RunLipwalk("walk --quiet --duration 1 --config " +
-                                (dir / "config.yaml").string() + " --out " +
-                                (dir / "again").string());
+  const auto again =
+      RunLipwalk("walk --quiet --duration 1 --config " + (dir / "config.yaml").string() +
+                 " --out " + (dir / "again").string());
   EXPECT_EQ(again.exit_code, 0) << again.err;
   fs::remove_all(dir);
 }

@@ -38,8 +38,9 @@ TEST(EffectiveConfigTest, WrittenConfigReproducesTheLogBitForBit) {
   const auto first =
       RunLipwalk("walk --quiet --duration 6 --out " + (dir / "first").string() + overrides);
   ASSERT_EQ(first.exit_code, 0) << first.err;
-  const auto second = RunLipwalk("walk --quiet --config " + (dir / "first" / "config.yaml").string() +
-                                 " --out " + (dir / "second").string());
+  const auto second =
+      RunLipwalk("walk --quiet --config " + (dir / "first" / "config.yaml").string() + " --out " +
+                 (dir / "second").string());
   ASSERT_EQ(second.exit_code, 0) << second.err;
   const std::string log_first = ReadAll(dir / "first" / "log.csv");
   ASSERT_FALSE(log_first.empty());

@@ -31,11 +31,11 @@ enum class Needs { kNothing, kDisplay, kPlotting };
 
 struct ExitCase {
   const char* name;
-  std::string args;      // lipwalk's arguments; {tmp} is a fresh folder holding only bad.yaml
+  std::string args;  // lipwalk's arguments; {tmp} is a fresh folder holding only bad.yaml
   int exit_code;
   std::string mentions;  // in stderr (errors) or stdout (success); empty: not checked
   Needs needs = Needs::kNothing;
-  std::string setup;     // lipwalk's arguments run first (must exit 0); empty: none
+  std::string setup;  // lipwalk's arguments run first (must exit 0); empty: none
 };
 
 void PrintTo(const ExitCase& c, std::ostream* os) { *os << "lipwalk " << c.args; }
@@ -123,8 +123,9 @@ INSTANTIATE_TEST_SUITE_P(
         ExitCase{"Success", "walk --quiet --duration 1 --out {tmp}/out", kOk, "\"fell\": false"},
         ExitCase{"Fell", "walk --quiet --duration 3 --set world.friction=0.05 --out {tmp}/out",
                  kFell, "\"fell\": true"},
-        ExitCase{"BadFlag", "walk --bogus", kBadInput, "walk: The following argument was not "
-                                                       "expected: --bogus"},
+        ExitCase{"BadFlag", "walk --bogus", kBadInput,
+                 "walk: The following argument was not "
+                 "expected: --bogus"},
         ExitCase{"BadValue", "walk --duration abc", kBadInput, "--duration: 'abc' is not a number"},
         ExitCase{"BadOverride", "walk --set gait.step_time_s=9", kBadInput, "gait.step_time_s"},
         ExitCase{"MissingConfig", "walk --config {tmp}/missing.yaml", kBadInput,
@@ -140,9 +141,8 @@ INSTANTIATE_TEST_SUITE_P(
 INSTANTIATE_TEST_SUITE_P(
     Video, ExitCodeTest,
     ::testing::Values(
-        ExitCase{"Success",
-                 "video --quiet --duration 0.5 --width 320 --height 180 --out {tmp}/v", kOk,
-                 "walk.mp4", Needs::kDisplay},
+        ExitCase{"Success", "video --quiet --duration 0.5 --width 320 --height 180 --out {tmp}/v",
+                 kOk, "walk.mp4", Needs::kDisplay},
         ExitCase{"Fell",
                  "video --quiet --duration 2 --set world.friction=0.05 --width 320 --height 180 "
                  "--out {tmp}/v",
@@ -189,22 +189,22 @@ INSTANTIATE_TEST_SUITE_P(
 
 INSTANTIATE_TEST_SUITE_P(
     Report, ExitCodeTest,
-    ::testing::Values(
-        ExitCase{"Success", "report {tmp}/run", kOk, "", Needs::kPlotting,
-                 "walk --quiet --duration 2 --out {tmp}/run"},
-        ExitCase{"BadFlag", "report {tmp} --portrait-last -1", kBadInput,
-                 "--portrait-last: -1 is out of range: must be >= 0"},
-        ExitCase{"MissingDirArgument", "report", kBadInput, "report: DIR is required"},
-        ExitCase{"MissingFolder", "report {tmp}/missing", kBadInput, "{tmp}/missing"},
-        ExitCase{"MissingLog", "report {tmp}", kBadInput, "has no log.csv"}),
+    ::testing::Values(ExitCase{"Success", "report {tmp}/run", kOk, "", Needs::kPlotting,
+                               "walk --quiet --duration 2 --out {tmp}/run"},
+                      ExitCase{"BadFlag", "report {tmp} --portrait-last -1", kBadInput,
+                               "--portrait-last: -1 is out of range: must be >= 0"},
+                      ExitCase{"MissingDirArgument", "report", kBadInput,
+                               "report: DIR is required"},
+                      ExitCase{"MissingFolder", "report {tmp}/missing", kBadInput, "{tmp}/missing"},
+                      ExitCase{"MissingLog", "report {tmp}", kBadInput, "has no log.csv"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 INSTANTIATE_TEST_SUITE_P(
     Experiment, ExitCodeTest,
     ::testing::Values(
         ExitCase{"Success",
-                 "experiment paper-velocity --quiet --set sim.duration_s=3 --out {tmp}/e", kOk,
-                 "", Needs::kPlotting},
+                 "experiment paper-velocity --quiet --set sim.duration_s=3 --out {tmp}/e", kOk, "",
+                 Needs::kPlotting},
         ExitCase{"Fell",
                  "experiment paper-velocity --quiet --set sim.duration_s=3 "
                  "--set world.friction=0.05 --out {tmp}/e",
@@ -214,8 +214,8 @@ INSTANTIATE_TEST_SUITE_P(
                  kBadInput, "nope"},
         ExitCase{"MissingName", "experiment", kBadInput, "experiment: NAME is required"},
         ExitCase{"UnknownName", "experiment nope", kBadInput, "'nope'"},
-        ExitCase{"UnwritableOut", "experiment paper-velocity --quiet --out /proc/self",
-                 kBadInput, "--out '/proc/self': cannot write in the folder"},
+        ExitCase{"UnwritableOut", "experiment paper-velocity --quiet --out /proc/self", kBadInput,
+                 "--out '/proc/self': cannot write in the folder"},
         ExitCase{"SweepUnwritableOut", "experiment envelope --quick --quiet --out /proc/self",
                  kBadInput, "--out '/proc/self': cannot write in the folder"}),
     [](const auto& info) { return std::string(info.param.name); });

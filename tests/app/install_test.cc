@@ -32,7 +32,8 @@ bool PlottingAvailable() {
 }
 
 bool IsInside(const fs::path& path, const fs::path& folder) {
-  const fs::path relative = fs::weakly_canonical(path).lexically_relative(fs::weakly_canonical(folder));
+  const fs::path relative =
+      fs::weakly_canonical(path).lexically_relative(fs::weakly_canonical(folder));
   return !relative.empty() && *relative.begin() != "..";
 }
 
@@ -71,8 +72,8 @@ TEST_F(InstallTest, LaysOutTheBinaryAndEveryDataFile) {
   int files = 0;
   for (const char* folder : {"models", "configs", "scripts"}) {
     for (const fs::directory_entry& entry : fs::recursive_directory_iterator(source / folder)) {
-      if (!entry.is_regular_file() || entry.path().string().find("__pycache__") !=
-                                          std::string::npos) {
+      if (!entry.is_regular_file() ||
+          entry.path().string().find("__pycache__") != std::string::npos) {
         continue;
       }
       const fs::path relative = entry.path().lexically_relative(source);
@@ -103,8 +104,7 @@ TEST_F(InstallTest, InstalledBinaryWalksReportsAndRunsExperimentsFromItsOwnData)
   ASSERT_FALSE(IsInside(elsewhere_, DataDir()));
   ASSERT_FALSE(IsInside(elsewhere_, LIPWALK_BUILD_DIR));
   const fs::path run = prefix_ / "run";
-  const CommandOutcome walk =
-      Installed("walk --quiet --duration 3 --out '" + run.string() + "'");
+  const CommandOutcome walk = Installed("walk --quiet --duration 3 --out '" + run.string() + "'");
   ASSERT_EQ(walk.exit_code, 0) << walk.err;
   for (const char* name : {"log.csv", "summary.json", "config.yaml"}) {
     EXPECT_TRUE(fs::is_regular_file(run / name)) << name;
@@ -118,9 +118,10 @@ TEST_F(InstallTest, InstalledBinaryWalksReportsAndRunsExperimentsFromItsOwnData)
       EXPECT_TRUE(fs::is_regular_file(run / "plots" / png)) << png;
     }
     const fs::path experiment = prefix_ / "experiment";
-    const CommandOutcome paper = Installed("experiment paper-velocity --quiet --set "
-                                           "sim.duration_s=2 --out '" +
-                                           experiment.string() + "'");
+    const CommandOutcome paper = Installed(
+        "experiment paper-velocity --quiet --set "
+        "sim.duration_s=2 --out '" +
+        experiment.string() + "'");
     ASSERT_EQ(paper.exit_code, 0) << paper.err;
     EXPECT_TRUE(fs::is_regular_file(experiment / "results.json"));
     EXPECT_TRUE(fs::is_regular_file(experiment / "report.md"));
@@ -154,16 +155,16 @@ TEST_F(InstallTest, InstalledBinaryReadsTheInstalledDataNotTheSourceTree) {
   // The installed experiment configuration removed: the experiment names it.
   const fs::path config = share() / "configs" / "experiments" / "paper-velocity.yaml";
   fs::remove(config);
-  const CommandOutcome experiment = Installed(
-      "experiment paper-velocity --quiet --out '" + (prefix_ / "experiment").string() + "'");
+  const CommandOutcome experiment = Installed("experiment paper-velocity --quiet --out '" +
+                                              (prefix_ / "experiment").string() + "'");
   EXPECT_EQ(experiment.exit_code, 1) << experiment.err;
   EXPECT_NE(experiment.err.find(config.string()), std::string::npos) << experiment.err;
 
   // LIPWALK_DATA_DIR still wins over the installed folder (here: the intact source tree).
-  const CommandOutcome overridden = RunCommand(
-      "cd '" + elsewhere_.string() + "' && LIPWALK_DATA_DIR='" + DataDir().string() + "' '" +
-      (prefix_ / "bin" / "lipwalk").string() + "' walk --quiet --duration 1 --out '" +
-      (prefix_ / "run-data-dir").string() + "'");
+  const CommandOutcome overridden =
+      RunCommand("cd '" + elsewhere_.string() + "' && LIPWALK_DATA_DIR='" + DataDir().string() +
+                 "' '" + (prefix_ / "bin" / "lipwalk").string() +
+                 "' walk --quiet --duration 1 --out '" + (prefix_ / "run-data-dir").string() + "'");
   EXPECT_EQ(overridden.exit_code, 0) << overridden.err;
 }
 

@@ -20,7 +20,8 @@ namespace {
 namespace fs = std::filesystem;
 
 TEST(ConfigCases, ShippedRobustnessCasesVaryTheWorldOnly) {
-  const std::string path = (DataDir() / "configs" / "experiments" / "robustness-cases.yaml").string();
+  const std::string path =
+      (DataDir() / "configs" / "experiments" / "robustness-cases.yaml").string();
   const std::vector<ConfigCase> cases = LoadConfigCases(path, DataDir().string());
   const WalkConfig base =
       LoadWalkConfig((DataDir() / "configs" / "experiments" / "robustness.yaml").string());
@@ -53,8 +54,8 @@ TEST(ConfigCases, ShippedRobustnessCasesVaryTheWorldOnly) {
 
 // The InputError message for a cases file with this text.
 std::string CasesError(const std::string& text) {
-  const fs::path path = fs::temp_directory_path() /
-                        ("lipwalk_cases_" + std::to_string(::getpid()) + ".yaml");
+  const fs::path path =
+      fs::temp_directory_path() / ("lipwalk_cases_" + std::to_string(::getpid()) + ".yaml");
   {
     std::ofstream file(path);
     file << text;
@@ -85,15 +86,15 @@ TEST(ConfigCases, BadFilesGiveOneClearMessage) {
   EXPECT_NE(CasesError("cases:\n  - name: a\n    group: g\n    label: l\n")
                 .find("cases[0]: missing the key set"),
             std::string::npos);
-  const std::string bad_value =
-      CasesError("cases:\n  - name: slip\n    group: g\n    label: l\n"
-                 "    set: {world: {friction: 9}}\n");
+  const std::string bad_value = CasesError(
+      "cases:\n  - name: slip\n    group: g\n    label: l\n"
+      "    set: {world: {friction: 9}}\n");
   EXPECT_NE(bad_value.find("case 'slip'"), std::string::npos) << bad_value;
   EXPECT_NE(bad_value.find("world.friction: 9 is out of range [0.05, 3]"), std::string::npos)
       << bad_value;
-  const std::string bad_key =
-      CasesError("cases:\n  - name: k\n    group: g\n    label: l\n"
-                 "    set: {world: {terain: {kind: slope}}}\n");
+  const std::string bad_key = CasesError(
+      "cases:\n  - name: k\n    group: g\n    label: l\n"
+      "    set: {world: {terain: {kind: slope}}}\n");
   EXPECT_NE(bad_key.find("world.terain: unknown key"), std::string::npos) << bad_key;
 }
 

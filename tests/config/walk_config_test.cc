@@ -12,15 +12,13 @@
 #include <string>
 #include <vector>
 
-#include "common/error.h"
 #include "common/data_dir.h"
+#include "common/error.h"
 
 namespace lipwalk::config {
 namespace {
 
-std::string DataPath(const std::string& relative) {
-  return (DataDir() / relative).string();
-}
+std::string DataPath(const std::string& relative) { return (DataDir() / relative).string(); }
 
 // The message of the InputError that `parse` throws; a test failure if it throws nothing.
 template <class F>
@@ -63,8 +61,8 @@ TEST(WalkConfigDefaults, EmptyInputsGiveTheDefaults) {
 }
 
 TEST(WalkConfigDefaults, KeysLeftOutKeepTheirDefaults) {
-  const WalkConfig c = ParseWalkConfig("gait:\n  step_time_s: 0.35\npd:\n  knee: {kp: 700}\n",
-                                       "partial.yaml");
+  const WalkConfig c =
+      ParseWalkConfig("gait:\n  step_time_s: 0.35\npd:\n  knee: {kp: 700}\n", "partial.yaml");
   WalkConfig expected;
   expected.gait.step_time_s = 0.35;
   expected.pd.knee.kp_Nm_per_rad = 700.0;
@@ -174,7 +172,8 @@ std::string OtherValue(const KeyInfo& key) {
   int count = 0;
   if (std::sscanf(key.allowed.c_str(), "%d numbers, each in [%lf, %lf]", &count, &lo, &hi) == 3) {
     std::string list = "[";
-    for (int i = 0; i < count; ++i) list += (i ? ", " : "") + std::to_string(lo + (hi - lo) / (i + 3));
+    for (int i = 0; i < count; ++i)
+      list += (i ? ", " : "") + std::to_string(lo + (hi - lo) / (i + 3));
     return list + "]";
   }
   if (std::sscanf(key.allowed.c_str() + 1, "%lf, %lf", &lo, &hi) == 2) {
@@ -200,11 +199,10 @@ TEST(WalkConfigKeys, ListsEveryKeyOnceWithItsDefault) {
     EXPECT_EQ(config, WalkConfig{}) << key.path;
   }
   // Tunables that once never reached YAML are keys now.
-  for (const char* path : {"control_period_s", "gait.swing_target_freeze_phase",
-                           "footstep.sagittal_error_weights", "footstep.max_step_length_m",
-                           "regulator.input_weight_std", "ik.posture.gain_per_s",
-                           "ik.max_qp_iterations", "pd.swing_feedforward",
-                           "pd.damping_mode_kd_Nms_per_rad"}) {
+  for (const char* path :
+       {"control_period_s", "gait.swing_target_freeze_phase", "footstep.sagittal_error_weights",
+        "footstep.max_step_length_m", "regulator.input_weight_std", "ik.posture.gain_per_s",
+        "ik.max_qp_iterations", "pd.swing_feedforward", "pd.damping_mode_kd_Nms_per_rad"}) {
     EXPECT_EQ(paths.count(path), 1u) << path;
   }
   EXPECT_EQ(paths.count("gait.step_time_s"), 1u);
@@ -220,7 +218,7 @@ TEST(WalkConfigKeys, EachKeyIsComparedAndRoundTrips) {
     WalkConfig one;
     ApplyOverride(one, assignment, "--set");
     EXPECT_NE(one, WalkConfig{}) << assignment;  // equality sees this field
-    EXPECT_EQ(RoundTrip(one), one);             // ToYaml writes it and the parser reads it
+    EXPECT_EQ(RoundTrip(one), one);              // ToYaml writes it and the parser reads it
     ApplyOverride(everything, assignment, "--set");
   }
   EXPECT_EQ(RoundTrip(everything), everything);
@@ -336,97 +334,134 @@ TEST_P(BadInputTest, GivesOneClearMessage) {
 }
 
 const BadInput kBadInputs[] = {
-    {"MalformedYaml", "sim:\n  duration_s: 10\n   seed: 1\n",
+    {"MalformedYaml",
+     "sim:\n  duration_s: 10\n   seed: 1\n",
      {"bad.yaml:3:8: ", "malformed YAML", "illegal map value"}},
     {"UnclosedFlow", "sim:\n  duration_s: [1, 2\n", {"bad.yaml:3:1: ", "malformed YAML"}},
     {"Tabs", "sim:\n\tseed: 1\n", {"bad.yaml:2:", "malformed YAML"}},
-    {"UnknownKey", "gait:\n  step_tme_s: 0.3\n",
+    {"UnknownKey",
+     "gait:\n  step_tme_s: 0.3\n",
      {"bad.yaml:2:3: ", "gait.step_tme_s: unknown key", "did you mean step_time_s?",
       "the keys of gait are: step_time_s, step_width_m, com_height_m"}},
-    {"UnknownTopLevelKey", "sim: {}\ngati:\n  step_time_s: 0.3\n",
+    {"UnknownTopLevelKey",
+     "sim: {}\ngati:\n  step_time_s: 0.3\n",
      {"bad.yaml:2:1: ", "gati: unknown key", "did you mean gait?",
-      "the top-level keys are: sim, command, disturbances, world, control_period_s, envelope, gait, footstep, regulator, ik, pd"}},
-    {"UnknownKeyFarFromAny", "sim: {speed_of_light: 3}\n",
+      "the top-level keys are: sim, command, disturbances, world, control_period_s, envelope, "
+      "gait, footstep, regulator, ik, pd"}},
+    {"UnknownKeyFarFromAny",
+     "sim: {speed_of_light: 3}\n",
      {"sim.speed_of_light: unknown key; the keys of sim are: duration_s, seed"}},
-    {"UnknownKeyInListItem", "command:\n  - {t_s: 0, vx: 0.1}\n",
+    {"UnknownKeyInListItem",
+     "command:\n  - {t_s: 0, vx: 0.1}\n",
      {"bad.yaml:2:14: ", "command[0].vx: unknown key", "vx_mps"}},
-    {"UnknownNestedKey", "pd:\n  knee: {kp: 1, kd_: 2}\n",
+    {"UnknownNestedKey",
+     "pd:\n  knee: {kp: 1, kd_: 2}\n",
      {"pd.knee.kd_: unknown key (did you mean kd?); the keys of pd.knee are: kp, kd"}},
-    {"StringForNumber", "sim:\n  duration_s: \"abc\"\n",
+    {"StringForNumber",
+     "sim:\n  duration_s: \"abc\"\n",
      {"bad.yaml:2:15: ", "sim.duration_s: expected a number, got the string \"abc\""}},
     {"WordForNumber", "sim: {duration_s: abc}\n", {"sim.duration_s: expected a number"}},
-    {"QuotedNumber", "sim: {duration_s: '60'}\n",
+    {"QuotedNumber",
+     "sim: {duration_s: '60'}\n",
      {"sim.duration_s: expected a number, got the string \"60\""}},
     {"ListForNumber", "sim: {duration_s: [1]}\n", {"expected a number, got a list"}},
     {"NothingForNumber", "sim: {duration_s: }\n", {"expected a number, got nothing"}},
-    {"FractionForInteger", "regulator: {hidden_units: 16.5}\n",
+    {"FractionForInteger",
+     "regulator: {hidden_units: 16.5}\n",
      {"regulator.hidden_units: expected an integer, got \"16.5\""}},
     {"NegativeSeed", "sim: {seed: -1}\n", {"sim.seed: -1 is out of range: integer >= 0"}},
     {"HugeSeed", "sim: {seed: 18446744073709551616}\n", {"sim.seed: ", "too large"}},
-    {"IntegerOutOfRange", "regulator: {hidden_units: 65}\n",
+    {"IntegerOutOfRange",
+     "regulator: {hidden_units: 65}\n",
      {"regulator.hidden_units: 65 is out of range: integer in [1, 64]"}},
-    {"NotABool", "footstep:\n  frontal: {adapt: yes}\n",
+    {"NotABool",
+     "footstep:\n  frontal: {adapt: yes}\n",
      {"bad.yaml:2:20: ", "footstep.frontal.adapt: expected true or false, got \"yes\""}},
-    {"UnknownEnumValue", "footstep: {velocity_source: imu}\n",
+    {"UnknownEnumValue",
+     "footstep: {velocity_source: imu}\n",
      {"footstep.velocity_source: unknown value \"imu\"; allowed: angular_momentum, com_velocity"}},
-    {"OutOfRange", "gait:\n  step_time_s: 0.9\n",
+    {"OutOfRange",
+     "gait:\n  step_time_s: 0.9\n",
      {"bad.yaml:2:16: ", "gait.step_time_s: 0.9 is out of range [0.2, 0.6]"}},
     {"OpenBound", "sim: {duration_s: 0}\n", {"sim.duration_s: 0 is out of range (0, 3600]"}},
     {"NotANumberValue", "sim: {duration_s: .nan}\n", {"sim.duration_s: .nan is out of range"}},
     {"Infinite", "gait: {stand_s: -.inf}\n", {"gait.stand_s: -.inf is out of range [0, 10]"}},
     {"Unrepresentable", "world: {friction: 1e999}\n", {"world.friction: 1e999 is too large"}},
-    {"FrictionMovedToWorld", "sim: {friction: 0.5}\n", {"bad.yaml:1:7: ", "sim.friction: unknown key"}},
-    {"UnknownTerrain", "world:\n  terrain: {kind: stairs}\n",
-     {"bad.yaml:2:", "world.terrain.kind: unknown value \"stairs\"; allowed: flat, slope, "
-                     "cross_slope, step, bumps"}},
-    {"SlopeTooSteep", "world: {terrain: {kind: slope, slope_deg: 30}}\n",
+    {"FrictionMovedToWorld",
+     "sim: {friction: 0.5}\n",
+     {"bad.yaml:1:7: ", "sim.friction: unknown key"}},
+    {"UnknownTerrain",
+     "world:\n  terrain: {kind: stairs}\n",
+     {"bad.yaml:2:",
+      "world.terrain.kind: unknown value \"stairs\"; allowed: flat, slope, "
+      "cross_slope, step, bumps"}},
+    {"SlopeTooSteep",
+     "world: {terrain: {kind: slope, slope_deg: 30}}\n",
      {"world.terrain.slope_deg: 30 is out of range [-20, 20]"}},
-    {"NegativeBumps", "world: {terrain: {kind: bumps, height_m: -0.01}}\n",
+    {"NegativeBumps",
+     "world: {terrain: {kind: bumps, height_m: -0.01}}\n",
      {"world.terrain.height_m: ", "bumps need height_m >= 0"}},
-    {"PayloadOffsetLength", "world: {payload: {com_offset_m: [0, 0]}}\n",
+    {"PayloadOffsetLength",
+     "world: {payload: {com_offset_m: [0, 0]}}\n",
      {"world.payload.com_offset_m: expected a list of 3 numbers, got a list of 2"}},
-    {"NegativeNoise", "world:\n  sensor_noise: {gyro_radps: -0.1}\n",
+    {"NegativeNoise",
+     "world:\n  sensor_noise: {gyro_radps: -0.1}\n",
      {"bad.yaml:2:", "world.sensor_noise.gyro_radps: -0.1 is out of range [0, 1]"}},
-    {"DelayNotAnInteger", "world: {actuation_delay_ticks: 1.5}\n",
+    {"DelayNotAnInteger",
+     "world: {actuation_delay_ticks: 1.5}\n",
      {"world.actuation_delay_ticks: "}},
-    {"SectionNotAMapping", "gait: 3\n",
+    {"SectionNotAMapping",
+     "gait: 3\n",
      {"bad.yaml:1:7: ", "gait: expected a mapping with the keys step_time_s", "got \"3\""}},
-    {"TopLevelNotAMapping", "- a\n- b\n",
+    {"TopLevelNotAMapping",
+     "- a\n- b\n",
      {"bad.yaml:1:1: ", "expected a mapping with the keys sim, command", "got a list"}},
     {"KeyNotAName", "? [a, b]\n: 1\n", {"a key must be a plain name, got a list"}},
     {"KeyWithNewline", "\"a\\nb\": 1\n", {"a\\x0ab: unknown key"}},
-    {"TwoDocuments", "sim: {seed: 1}\n---\nsim: {seed: 2}\n",
+    {"TwoDocuments",
+     "sim: {seed: 1}\n---\nsim: {seed: 2}\n",
      {"bad.yaml:2:1: ", "a configuration is one YAML document; a second one starts here"}},
     // yaml-cpp alone would accept these as an empty document (and YAML::LoadAll never returns).
-    {"StrayComma", ",\nsim: {duration_s: abc}\n",
+    {"StrayComma",
+     ",\nsim: {duration_s: abc}\n",
      {"bad.yaml:1:1: malformed YAML: unexpected \",\""}},
     {"IndentedStrayComma", "  ,\n", {"bad.yaml:1:3: malformed YAML: unexpected \",\""}},
-    {"DuplicateKey", "sim:\n  seed: 1\n  seed: 2\n",
+    {"DuplicateKey",
+     "sim:\n  seed: 1\n  seed: 2\n",
      {"bad.yaml:3:3: ", "sim.seed: duplicate key (first at line 2)"}},
     {"CommandNotAList", "command: {t_s: 0}\n", {"command: expected a list, got a mapping"}},
-    {"CommandItemNotAMapping", "command:\n  - 0.5\n",
+    {"CommandItemNotAMapping",
+     "command:\n  - 0.5\n",
      {"bad.yaml:2:5: ", "command[0]: expected a mapping with the keys t_s, vx_mps"}},
-    {"CommandWithoutTime", "command:\n  - {t_s: 0}\n  - {vx_mps: 0.1}\n",
+    {"CommandWithoutTime",
+     "command:\n  - {t_s: 0}\n  - {vx_mps: 0.1}\n",
      {"bad.yaml:3:5: ", "command[1]: missing the key t_s"}},
-    {"CommandOutOfRange", "command:\n  - {t_s: 0, vx_mps: 2}\n",
+    {"CommandOutOfRange",
+     "command:\n  - {t_s: 0, vx_mps: 2}\n",
      {"command[0].vx_mps: 2 is out of range [-1.5, 1.5]"}},
     {"UnsortedCommand",
      "command:\n  - {t_s: 0}\n  - {t_s: 20, vx_mps: 0.1}\n  - {t_s: 10, vx_mps: 0.2}\n",
-     {"bad.yaml:4:6: ", "command[2].t_s: the list must be sorted by t_s",
-      "10 comes after 20"}},
-    {"RepeatedCommandTime", "command:\n  - {t_s: 5}\n  - {t_s: 5, vx_mps: 0.1}\n",
+     {"bad.yaml:4:6: ", "command[2].t_s: the list must be sorted by t_s", "10 comes after 20"}},
+    {"RepeatedCommandTime",
+     "command:\n  - {t_s: 5}\n  - {t_s: 5, vx_mps: 0.1}\n",
      {"command[1].t_s: ", "strictly increasing", "5 comes after 5"}},
-    {"YawRateOutOfRange", "command: [{t_s: 0, yaw_rate_radps: 2}]\n",
+    {"YawRateOutOfRange",
+     "command: [{t_s: 0, yaw_rate_radps: 2}]\n",
      {"command[0].yaw_rate_radps: 2 is out of range [-1, 1]"}},
-    {"ForceWrongLength", "disturbances:\n  - {t_s: 1, force_N: [0, 50]}\n",
+    {"ForceWrongLength",
+     "disturbances:\n  - {t_s: 1, force_N: [0, 50]}\n",
      {"disturbances[0].force_N: expected a list of 3 numbers, got a list of 2"}},
-    {"ForceOutOfRange", "disturbances:\n  - {t_s: 1, force_N: [0, 5000, 0]}\n",
+    {"ForceOutOfRange",
+     "disturbances:\n  - {t_s: 1, force_N: [0, 5000, 0]}\n",
      {"bad.yaml:2:27: ", "disturbances[0].force_N[1]: 5000 is out of range [-2000, 2000]"}},
-    {"ForceNotANumber", "disturbances: [{t_s: 1, force_N: [0, x, 0]}]\n",
+    {"ForceNotANumber",
+     "disturbances: [{t_s: 1, force_N: [0, x, 0]}]\n",
      {"disturbances[0].force_N[1]: expected a number, got \"x\""}},
-    {"DisturbanceWithoutForce", "disturbances: [{t_s: 1}]\n",
+    {"DisturbanceWithoutForce",
+     "disturbances: [{t_s: 1}]\n",
      {"disturbances[0]: missing the key force_N"}},
-    {"DisturbanceTooLong", "disturbances: [{t_s: 1, force_N: [1, 0, 0], duration_s: 6}]\n",
+    {"DisturbanceTooLong",
+     "disturbances: [{t_s: 1, force_N: [1, 0, 0], duration_s: 6}]\n",
      {"disturbances[0].duration_s: 6 is out of range (0, 5]"}},
     {"StringForString", "sim: {model: [a]}\n", {"sim.model: expected a string, got a list"}},
 };
@@ -502,8 +537,9 @@ TEST(ValidateWalkConfig, RejectsWhatTheParserRejects) {
 
   c = WalkConfig{};
   c.footstep.velocity_source = static_cast<control::VelocitySource>(7);
-  EXPECT_NE(ErrorOf([&] { ValidateWalkConfig(c, "code"); })
-                .find("code: footstep.velocity_source: invalid value 7"),
+  EXPECT_NE(ErrorOf([&] {
+              ValidateWalkConfig(c, "code");
+            }).find("code: footstep.velocity_source: invalid value 7"),
             std::string::npos);
 }
 
@@ -534,18 +570,16 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
             "--set: gait.step_tme_s: unknown key (did you mean step_time_s?); the keys of gait "
             "are: step_time_s, step_width_m, com_height_m, swing_clearance_m, landing_depth_m, "
             "touchdown_min_phase, late_touchdown_phase, swing_target_freeze_phase, "
-      "swing_horizontal_finish_phase, stand_s, "
+            "swing_horizontal_finish_phase, stand_s, "
             "step_in_place_s, turn_lookahead_steps");
-  EXPECT_EQ(error("sim.duration_s=abc"),
-            "--set: sim.duration_s: expected a number, got \"abc\"");
+  EXPECT_EQ(error("sim.duration_s=abc"), "--set: sim.duration_s: expected a number, got \"abc\"");
   EXPECT_EQ(error("sim.duration_s=0"), "--set: sim.duration_s: 0 is out of range (0, 3600]");
   EXPECT_EQ(error("gait"), "--set: expected key.path=value, got \"gait\"");
   EXPECT_EQ(error("gait..stand_s=1"),
             "--set: expected key.path=value, got an empty key in gait..stand_s");
   EXPECT_NE(error("sim.duration_s=[1").find("--set: sim.duration_s: malformed YAML value"),
             std::string::npos);
-  EXPECT_EQ(error("gait.stand_s.x=1"),
-            "--set: gait.stand_s: expected a number, got a mapping");
+  EXPECT_EQ(error("gait.stand_s.x=1"), "--set: gait.stand_s: expected a number, got a mapping");
   EXPECT_EQ(error("command=[{t_s: 0, yaw_rate_radps: 1.1}]"),
             "--set: command[0].yaw_rate_radps: 1.1 is out of range [-1, 1]");
   EXPECT_EQ(c, before);

@@ -53,8 +53,8 @@ TEST(JointOutputTest, TheNewStanceLegsKdRampsInAfterTouchdown) {
   const int knee = f.Leg(Side::kLeft, robot::kKnee);
   const double full = -f.pd.knee.kd_Nms_per_rad * f.qdot(knee);  // q = q_d: only the Kd term
   auto knee_torque = [&](double since_touchdown_s) {
-    return f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, Side::kLeft,
-                            since_touchdown_s)
+    return f.output
+        .Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, Side::kLeft, since_touchdown_s)
         .torque_Nm(knee);
   };
   EXPECT_EQ(knee_torque(0.0), 0.0);

@@ -51,9 +51,8 @@ void PerturbedState(std::mt19937_64& rng, Eigen::VectorXd* qpos, Eigen::VectorXd
   *qvel = Eigen::VectorXd::Zero(model.nv());
   for (int a = 0; a < model.nu(); ++a) {
     const robot::JointIndex& joint = model.actuated(a);
-    (*qpos)(joint.qpos_address) =
-        std::clamp((*qpos)(joint.qpos_address) + 0.1 * normal(rng), joint.position_min_rad,
-                   joint.position_max_rad);
+    (*qpos)(joint.qpos_address) = std::clamp((*qpos)(joint.qpos_address) + 0.1 * normal(rng),
+                                             joint.position_min_rad, joint.position_max_rad);
     (*qvel)(joint.dof_address) = 0.2 * normal(rng);
   }
 }
@@ -124,7 +123,8 @@ TEST(IkSolverTest, StacksTheObjectiveAndConstraintsItsPiecesDefine) {
           << constraint->name();
       EXPECT_EQ(Eigen::VectorXd(problem.eq_rhs.segment(row, rows)), rhs) << constraint->name();
       row += rows;
-      for (int k = 0; k < constraint->pinned_dof_count(); ++k) pinned[constraint->pinned_dof(k)] = 1;
+      for (int k = 0; k < constraint->pinned_dof_count(); ++k)
+        pinned[constraint->pinned_dof(k)] = 1;
     }
     Eigen::VectorXd lower = Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
     Eigen::VectorXd upper = Eigen::VectorXd::Constant(nv, std::numeric_limits<double>::infinity());
@@ -142,8 +142,7 @@ TEST(IkSolverTest, StacksTheObjectiveAndConstraintsItsPiecesDefine) {
     // And it solves: the equalities hold at the solution.
     const qp::QpResult result = solver.Solve(kinematics, qpos_reference);
     ASSERT_EQ(result.status, qp::QpStatus::kSolved);
-    EXPECT_LT((problem.eq_matrix * solver.solution() - problem.eq_rhs).cwiseAbs().maxCoeff(),
-              1e-9);
+    EXPECT_LT((problem.eq_matrix * solver.solution() - problem.eq_rhs).cwiseAbs().maxCoeff(), 1e-9);
   }
 }
 
@@ -271,9 +270,8 @@ TEST(IkSolverTest, GenericSolverWithTheWalkingSetsReproducesTheFacadeBitForBit) 
     EXPECT_EQ(result.iterations, expected.qp_iterations) << "tick " << tick;
     const qp::DenseQpProblem& a = solver.problem();
     const qp::DenseQpProblem& b = facade.last_problem(targets.double_support);
-    ASSERT_TRUE(a.hessian == b.hessian && a.gradient == b.gradient &&
-                a.eq_matrix == b.eq_matrix && a.eq_rhs == b.eq_rhs && a.lower == b.lower &&
-                a.upper == b.upper)
+    ASSERT_TRUE(a.hessian == b.hessian && a.gradient == b.gradient && a.eq_matrix == b.eq_matrix &&
+                a.eq_rhs == b.eq_rhs && a.lower == b.lower && a.upper == b.upper)
         << "tick " << tick;
     ASSERT_TRUE(solver.solution() == expected.qvel_desired) << "tick " << tick;
     (targets.double_support ? doubles : single) += 1;

@@ -55,8 +55,8 @@ const RobotModel& Model() {
 
 Eigen::VectorXd StandQpos() {
   const RobotModel& model = Model();
-  return Eigen::Map<const Eigen::VectorXd>(
-      model.mj().key_qpos + model.stand_key() * model.nq(), model.nq());
+  return Eigen::Map<const Eigen::VectorXd>(model.mj().key_qpos + model.stand_key() * model.nq(),
+                                           model.nq());
 }
 
 IkSettings Settings() {
@@ -72,8 +72,7 @@ double AngleBetween(const Eigen::Matrix3d& a, const Eigen::Matrix3d& b) {
 
 // Rotation vector of R_b R_a^T (the world-frame rotation from pose a to pose b).
 double PoseChange(const FramePose& a, const FramePose& b) {
-  return std::max((a.position_W - b.position_W).norm(),
-                  AngleBetween(a.rotation_W, b.rotation_W));
+  return std::max((a.position_W - b.position_W).norm(), AngleBetween(a.rotation_W, b.rotation_W));
 }
 
 // Every hinge of the model, for the limit checks: (qpos address, dof address, min, max, vmax).
@@ -148,15 +147,17 @@ RunStats RunClosedLoop(const IkTargets& targets, Eigen::VectorXd qpos, int ticks
       break;
     }
     for (const robot::JointIndex& joint : hinges) {
-      stats.worst_velocity_ratio = std::max(
-          stats.worst_velocity_ratio, std::abs(qdot(joint.dof_address)) / joint.velocity_limit_radps);
+      stats.worst_velocity_ratio =
+          std::max(stats.worst_velocity_ratio,
+                   std::abs(qdot(joint.dof_address)) / joint.velocity_limit_radps);
     }
     stats.max_base_speed = std::max(stats.max_base_speed, qdot.head<6>().norm());
-    stats.max_joint_speed = std::max(stats.max_joint_speed, qdot.tail(model.nv() - 6).cwiseAbs().maxCoeff());
+    stats.max_joint_speed =
+        std::max(stats.max_joint_speed, qdot.tail(model.nv() - 6).cwiseAbs().maxCoeff());
     for (int site : fixed_sites) {
-      stats.worst_stance_velocity = std::max(
-          stats.worst_stance_velocity,
-          (kinematics.site_jacobian_W(site) * qdot).cwiseAbs().maxCoeff());
+      stats.worst_stance_velocity =
+          std::max(stats.worst_stance_velocity,
+                   (kinematics.site_jacobian_W(site) * qdot).cwiseAbs().maxCoeff());
     }
     mj_integratePos(&m, qpos.data(), qdot.data(), kDt);
     qvel = qdot;
@@ -169,7 +170,8 @@ RunStats RunClosedLoop(const IkTargets& targets, Eigen::VectorXd qpos, int ticks
     }
     for (std::size_t k = 0; k < fixed_sites.size(); ++k) {
       const FramePose pose = kinematics.site_pose(fixed_sites[k]);
-      stats.worst_stance_step = std::max(stats.worst_stance_step, PoseChange(pose, previous_fixed[k]));
+      stats.worst_stance_step =
+          std::max(stats.worst_stance_step, PoseChange(pose, previous_fixed[k]));
       stats.stance_drift = std::max(stats.stance_drift, PoseChange(pose, initial_fixed[k]));
       previous_fixed[k] = pose;
     }
@@ -182,9 +184,8 @@ RunStats RunClosedLoop(const IkTargets& targets, Eigen::VectorXd qpos, int ticks
   stats.swing_position_error = (swing.position_W - targets.swing_position_W).norm();
   stats.swing_orientation_error =
       AngleBetween(swing.rotation_W, targets.swing_orientation_W.toRotationMatrix());
-  stats.torso_orientation_error =
-      AngleBetween(kinematics.site_pose(model.torso_site()).rotation_W,
-                   targets.torso_orientation_W.toRotationMatrix());
+  stats.torso_orientation_error = AngleBetween(kinematics.site_pose(model.torso_site()).rotation_W,
+                                               targets.torso_orientation_W.toRotationMatrix());
   stats.qpos = qpos;
   return stats;
 }
@@ -199,8 +200,7 @@ std::string Describe(const RunStats& s) {
                 s.ticks, s.failed_solves, s.com_error, s.swing_position_error,
                 s.swing_orientation_error, s.torso_orientation_error,
                 s.worst_position_limit_violation, s.worst_velocity_ratio, s.max_joint_speed,
-                s.worst_stance_step, s.worst_stance_velocity, s.stance_drift,
-                s.min_swing_distance);
+                s.worst_stance_step, s.worst_stance_velocity, s.stance_drift, s.min_swing_distance);
   return text;
 }
 
@@ -277,9 +277,9 @@ IkTargets LiteralTargets(Side stance, bool double_support) {
   const double toward_stance = stance == Side::kLeft ? 1.0 : -1.0;
   targets.com_position_W += Eigen::Vector3d(0.0, 0.02 * toward_stance, -0.03);
   targets.swing_position_W += Eigen::Vector3d(0.15, 0.0, 0.05);
-  targets.swing_orientation_W =
-      Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()) *
-      Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) * targets.swing_orientation_W;
+  targets.swing_orientation_W = Eigen::AngleAxisd(0.05, Eigen::Vector3d::UnitZ()) *
+                                Eigen::AngleAxisd(0.1, Eigen::Vector3d::UnitY()) *
+                                targets.swing_orientation_W;
   return targets;
 }
 
@@ -339,8 +339,8 @@ TEST_P(SingleSupportTest, UnreachableSwingTargetDegradesGracefullyWithinLimits) 
   double closest_to_limit = std::numeric_limits<double>::infinity();
   for (const robot::JointIndex& joint : Hinges()) {
     const double q = s.qpos(joint.qpos_address);
-    closest_to_limit = std::min(
-        {closest_to_limit, q - joint.position_min_rad, joint.position_max_rad - q});
+    closest_to_limit =
+        std::min({closest_to_limit, q - joint.position_min_rad, joint.position_max_rad - q});
   }
   EXPECT_LT(closest_to_limit, 1e-6) << Describe(s);
 }

@@ -120,8 +120,8 @@ TEST(TaskJacobianTest, EveryTaskJacobianMatchesFiniteDifferencesOfItsValue) {
       Eigen::VectorXd target = Eigen::VectorXd::Constant(task->rows(), 7.0);
       task->Compute(kinematics, jacobian, target);
       EXPECT_TRUE(target.allFinite());
-      const Eigen::MatrixXd expected = FiniteDifferenceJacobian(*task, task->rows(), kinematics,
-                                                                state);
+      const Eigen::MatrixXd expected =
+          FiniteDifferenceJacobian(*task, task->rows(), kinematics, state);
       EXPECT_LT((Eigen::MatrixXd(jacobian) - expected).cwiseAbs().maxCoeff(), kTolerance);
 
       // The rows as the solver receives them, inside a wider matrix (rows not contiguous),
@@ -164,8 +164,8 @@ TEST(ConstraintJacobianTest, EveryEqualityRowMatchesFiniteDifferencesOfItsValue)
       Eigen::VectorXd rhs = Eigen::VectorXd::Constant(rows, 7.0);
       constraint->ComputeEqualities(kinematics, matrix, rhs);
       EXPECT_TRUE(rhs.allFinite());
-      const Eigen::MatrixXd expected = FiniteDifferenceJacobian(*constraint, rows, kinematics,
-                                                                state);
+      const Eigen::MatrixXd expected =
+          FiniteDifferenceJacobian(*constraint, rows, kinematics, state);
       EXPECT_LT((matrix - expected).cwiseAbs().maxCoeff(), kTolerance);
       // A pinned coordinate is one the rows fix on their own: a unit row with rhs = qdot_j.
       for (int k = 0; k < constraint->pinned_dof_count(); ++k) {
@@ -215,8 +215,10 @@ TEST(ConstraintBoundsTest, BoundsAreNonEmptyRespectPinningAndKeepTheReferenceInR
       const int pinned_dof = model.actuated(trial % model.nu()).dof_address;
       pinned[pinned_dof] = 1;
       kinematics.Update(StandQpos(model), Eigen::VectorXd::Zero(nv));
-      Eigen::VectorXd lower = Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
-      Eigen::VectorXd upper = Eigen::VectorXd::Constant(nv, std::numeric_limits<double>::infinity());
+      Eigen::VectorXd lower =
+          Eigen::VectorXd::Constant(nv, -std::numeric_limits<double>::infinity());
+      Eigen::VectorXd upper =
+          Eigen::VectorXd::Constant(nv, std::numeric_limits<double>::infinity());
       constraint->ComputeBounds(kinematics, qpos_reference, pinned.data(), lower, upper);
       EXPECT_EQ(lower(pinned_dof), -std::numeric_limits<double>::infinity());
       EXPECT_EQ(upper(pinned_dof), std::numeric_limits<double>::infinity());
@@ -267,7 +269,7 @@ TEST(PointCoincidenceTest, RowsPreserveTheSeparationAlongTheirNullSpace) {
     }
   }
   PointCoincidenceConstraint soles(model, SitePoint(model, model.sole_site(robot::Side::kLeft)),
-                                         SitePoint(model, model.sole_site(robot::Side::kRight)));
+                                   SitePoint(model, model.sole_site(robot::Side::kRight)));
   closures.push_back(&soles);
   ASSERT_EQ(closures.size(), 2u);
   std::mt19937_64 rng(20240714);
@@ -289,13 +291,13 @@ TEST(PointCoincidenceTest, RowsPreserveTheSeparationAlongTheirNullSpace) {
             kinematics.site_pose(model.sole_site(robot::Side::kRight)).position_W;
         EXPECT_LT((separation - expected).cwiseAbs().maxCoeff(), 1e-12);
       }
-      const Eigen::MatrixXd null_space =
-          Eigen::FullPivLU<Eigen::MatrixXd>(rows).kernel();
+      const Eigen::MatrixXd null_space = Eigen::FullPivLU<Eigen::MatrixXd>(rows).kernel();
       ASSERT_EQ(null_space.cols(), nv - 3);
       for (int sample = 0; sample < 3; ++sample) {
         Eigen::VectorXd generic = Eigen::VectorXd::NullaryExpr(nv, [&] { return normal(rng); });
-        Eigen::VectorXd preserving = null_space * Eigen::VectorXd::NullaryExpr(
-                                                      null_space.cols(), [&] { return normal(rng); });
+        Eigen::VectorXd preserving =
+            null_space *
+            Eigen::VectorXd::NullaryExpr(null_space.cols(), [&] { return normal(rng); });
         preserving /= preserving.norm();
         generic /= generic.norm();
         for (const Eigen::VectorXd* direction : {&preserving, &generic}) {

@@ -12,9 +12,9 @@
 #include <memory>
 #include <random>
 
+#include "../common/heap_counter.h"
 #include "qp/dense_qp.h"
 #include "qp_testing.h"
-#include "../common/heap_counter.h"
 
 namespace lipwalk::qp {
 namespace {

@@ -113,35 +113,33 @@ void CheckRandomProblemsAgainstOracle(const char* name, std::uint64_t seed, int 
 // distance of the constraints from the feasible point vary over two and three decades, so that
 // the solutions range from vertices (n active constraints) to about 25 free directions.
 TEST(DenseQpOracleTest, RandomIkSizeProblemsAgreeWithAlglibAndSatisfyKkt) {
-  CheckRandomProblemsAgainstOracle(
-      "random IK-size", 20240603, 1000, [](std::mt19937_64& rng, int) {
-        RandomProblemShape shape;
-        shape.num_variables = UniformInt(rng, 30, 40);
-        shape.num_equalities = UniformInt(rng, 6, 12);
-        shape.num_inequalities = UniformInt(rng, 0, 20);
-        shape.gradient_scale = std::pow(10.0, testing::Uniform(rng, -2.0, 1.0));
-        shape.side_distance = std::pow(10.0, testing::Uniform(rng, -1.0, 1.0));
-        return shape;
-      });
+  CheckRandomProblemsAgainstOracle("random IK-size", 20240603, 1000, [](std::mt19937_64& rng, int) {
+    RandomProblemShape shape;
+    shape.num_variables = UniformInt(rng, 30, 40);
+    shape.num_equalities = UniformInt(rng, 6, 12);
+    shape.num_inequalities = UniformInt(rng, 0, 20);
+    shape.gradient_scale = std::pow(10.0, testing::Uniform(rng, -2.0, 1.0));
+    shape.side_distance = std::pow(10.0, testing::Uniform(rng, -1.0, 1.0));
+    return shape;
+  });
 }
 
 // The same property with the badly conditioned Hessians of weighted IK tasks (cond up to 1e8)
 // and, in alternation, small gradients and distant constraints (few of them active), to cover
 // both ends.
 TEST(DenseQpOracleTest, IllConditionedAndLightlyConstrainedProblemsAgree) {
-  CheckRandomProblemsAgainstOracle(
-      "conditioning", 77, 100, [](std::mt19937_64& rng, int trial) {
-        RandomProblemShape shape;
-        shape.num_variables = UniformInt(rng, 30, 40);
-        shape.num_equalities = UniformInt(rng, 6, 12);
-        shape.num_inequalities = UniformInt(rng, 0, 20);
-        const bool ill_conditioned = trial % 2 == 0;
-        shape.min_eigenvalue_log10 = ill_conditioned ? -4.0 : -1.0;
-        shape.max_eigenvalue_log10 = ill_conditioned ? 4.0 : 1.0;
-        shape.gradient_scale = ill_conditioned ? 10.0 : 0.1;
-        shape.side_distance = ill_conditioned ? 0.5 : 5.0;
-        return shape;
-      });
+  CheckRandomProblemsAgainstOracle("conditioning", 77, 100, [](std::mt19937_64& rng, int trial) {
+    RandomProblemShape shape;
+    shape.num_variables = UniformInt(rng, 30, 40);
+    shape.num_equalities = UniformInt(rng, 6, 12);
+    shape.num_inequalities = UniformInt(rng, 0, 20);
+    const bool ill_conditioned = trial % 2 == 0;
+    shape.min_eigenvalue_log10 = ill_conditioned ? -4.0 : -1.0;
+    shape.max_eigenvalue_log10 = ill_conditioned ? 4.0 : 1.0;
+    shape.gradient_scale = ill_conditioned ? 10.0 : 0.1;
+    shape.side_distance = ill_conditioned ? 0.5 : 5.0;
+    return shape;
+  });
 }
 
 }  // namespace

@@ -6,12 +6,12 @@
 // With DISPLAY unset the suite starts its own Xvfb (on a free display number, -displayfd) and
 // stops it at the end; without Xvfb or ffmpeg installed the tests that need them are skipped.
 
-#include "../common/run_command.h"
 #include <gtest/gtest.h>
 #include <poll.h>
 #include <signal.h>
 #include <sys/wait.h>
 #include <unistd.h>
+#include "../common/run_command.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -32,12 +32,8 @@ namespace {
 namespace fs = std::filesystem;
 
 using Outcome = lipwalk::testing::CommandOutcome;
-inline Outcome Shell(const std::string& command) {
-  return lipwalk::testing::RunCommand(command);
-}
-inline Outcome Lipwalk(const std::string& args) {
-  return lipwalk::testing::RunLipwalk(args);
-}
+inline Outcome Shell(const std::string& command) { return lipwalk::testing::RunCommand(command); }
+inline Outcome Lipwalk(const std::string& args) { return lipwalk::testing::RunLipwalk(args); }
 
 class TempDir {
  public:
@@ -131,8 +127,9 @@ std::string* RenderCli::display_problem_ = nullptr;
 TEST_F(RenderCli, VideoHasOneFramePerPeriodOfSimulatedTime) {
   TempDir dir;
   // 640x360 keeps the software renderer quick; the frame count does not depend on the size.
-  const Outcome run = Lipwalk("video --duration 2 --fps 30 --width 640 --height 360 --quiet --out " +
-                              ShellQuote(dir.path().string()));
+  const Outcome run =
+      Lipwalk("video --duration 2 --fps 30 --width 640 --height 360 --quiet --out " +
+              ShellQuote(dir.path().string()));
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const fs::path video = dir.path() / "walk.mp4";
   ASSERT_TRUE(fs::exists(video));
@@ -144,9 +141,10 @@ TEST_F(RenderCli, VideoHasOneFramePerPeriodOfSimulatedTime) {
   EXPECT_FALSE(out["fell"].get<bool>());
 
   // Frames at t = k / fps, k = 0 .. 59: exactly duration * fps of them, as ffmpeg decodes them.
-  const Outcome probe = Shell("ffprobe -v error -count_frames -select_streams v:0 -show_entries "
-                            "stream=nb_read_frames,width,height,r_frame_rate -of csv=p=0 " +
-                            ShellQuote(video.string()));
+  const Outcome probe = Shell(
+      "ffprobe -v error -count_frames -select_streams v:0 -show_entries "
+      "stream=nb_read_frames,width,height,r_frame_rate -of csv=p=0 " +
+      ShellQuote(video.string()));
   ASSERT_EQ(probe.exit_code, 0) << probe.err;
   EXPECT_EQ(probe.out, "640,360,30/1,60\n");
 }
@@ -163,7 +161,7 @@ TEST_F(RenderCli, ViewerScreenshotShowsTheRobot) {
   EXPECT_FALSE(out["fell"].get<bool>());
 
   const Outcome size = Shell("ffprobe -v error -show_entries stream=width,height -of csv=p=0 " +
-                           ShellQuote(shot.string()));
+                             ShellQuote(shot.string()));
   ASSERT_EQ(size.exit_code, 0) << size.err;
   int width = 0;
   int height = 0;
@@ -215,7 +213,7 @@ TEST(RenderCliErrors, VideoBeyondTheOffscreenBufferIsRejected) {
 TEST(RenderCliErrors, VideoSaysHowToRunUnderXvfb) {
   TempDir dir;
   const Outcome run = Shell("DISPLAY= " + std::string(LIPWALK_BINARY) +
-                          " video --duration 0.1 --out " + ShellQuote(dir.path().string()));
+                            " video --duration 0.1 --out " + ShellQuote(dir.path().string()));
   EXPECT_EQ(run.exit_code, 1);
   EXPECT_NE(run.err.find("DISPLAY is not set"), std::string::npos) << run.err;
   EXPECT_NE(run.err.find("xvfb-run -a -s \"-screen 0 1280x1024x24\""), std::string::npos)

@@ -124,15 +124,15 @@ TEST(KinematicsTest, JacobiansMatchFiniteDifferencesOnTheConfigurationManifold) 
 
     for (int i = 0; i < m.nv; ++i) {
       const Eigen::VectorXd direction = Eigen::VectorXd::Unit(m.nv, i);
-      const Snapshot plus = Take(kinematics, sites, Integrate(m, state.qpos, direction, h),
-                                 state.qvel);
-      const Snapshot minus = Take(kinematics, sites, Integrate(m, state.qpos, direction, -h),
-                                  state.qvel);
+      const Snapshot plus =
+          Take(kinematics, sites, Integrate(m, state.qpos, direction, h), state.qvel);
+      const Snapshot minus =
+          Take(kinematics, sites, Integrate(m, state.qpos, direction, -h), state.qvel);
       const Eigen::Vector3d com_fd = (plus.com_W - minus.com_W) / (2 * h);
       EXPECT_LT((com_jacobian.col(i) - com_fd).cwiseAbs().maxCoeff(), tolerance) << "dof " << i;
       for (std::size_t k = 0; k < sites.size(); ++k) {
-        const std::string label = std::string(mj_id2name(&m, mjOBJ_SITE, sites[k])) +
-                                  ", dof " + std::to_string(i);
+        const std::string label =
+            std::string(mj_id2name(&m, mjOBJ_SITE, sites[k])) + ", dof " + std::to_string(i);
         const Eigen::Vector3d linear_fd =
             (plus.sites[k].position_W - minus.sites[k].position_W) / (2 * h);
         // R(q+) R(q-)^T = exp(2h [w]) for the world-frame angular velocity w of the frame.
@@ -160,10 +160,10 @@ TEST(KinematicsTest, VelocitiesMatchFiniteDifferencesAlongQvel) {
     const Eigen::Vector3d com_velocity = kinematics.com_velocity_W();
     std::vector<Eigen::Vector3d> site_velocities;
     for (int site : sites) site_velocities.push_back(kinematics.site_linear_velocity_W(site));
-    const Snapshot plus = Take(kinematics, sites, Integrate(m, state.qpos, state.qvel, h),
-                               state.qvel);
-    const Snapshot minus = Take(kinematics, sites, Integrate(m, state.qpos, state.qvel, -h),
-                                state.qvel);
+    const Snapshot plus =
+        Take(kinematics, sites, Integrate(m, state.qpos, state.qvel, h), state.qvel);
+    const Snapshot minus =
+        Take(kinematics, sites, Integrate(m, state.qpos, state.qvel, -h), state.qvel);
     EXPECT_LT((com_velocity - (plus.com_W - minus.com_W) / (2 * h)).norm(), 1e-6);
     for (std::size_t k = 0; k < sites.size(); ++k) {
       const Eigen::Vector3d fd = (plus.sites[k].position_W - minus.sites[k].position_W) / (2 * h);
@@ -410,11 +410,10 @@ TEST(YawOfTest, IsTheHeadingOfTheXAxis) {
     for (double pitch : {-1.2, -0.3, 0.4, 1.3}) {
       for (double roll : {-2.0, 0.0, 0.7}) {
         // Z-Y-X Euler angles: pitch and roll leave the heading of the x axis alone.
-        const Eigen::Matrix3d rotation =
-            (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
-             Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
-             Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
-                .matrix();
+        const Eigen::Matrix3d rotation = (Eigen::AngleAxisd(yaw, Eigen::Vector3d::UnitZ()) *
+                                          Eigen::AngleAxisd(pitch, Eigen::Vector3d::UnitY()) *
+                                          Eigen::AngleAxisd(roll, Eigen::Vector3d::UnitX()))
+                                             .matrix();
         EXPECT_NEAR(YawOf(rotation), yaw, 1e-12) << yaw << " " << pitch << " " << roll;
       }
     }

@@ -218,7 +218,7 @@ TEST(RobotModelTest, BothSolesRestFlatOnTheFloorAtTheStandingKey) {
     ASSERT_EQ(m.geom_type[geom], mjGEOM_BOX);
     const Eigen::Map<const Eigen::Vector3d> center(d.geom_xpos + 3 * geom);
     const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> rotation(d.geom_xmat +
-                                                                                 9 * geom);
+                                                                                  9 * geom);
     const Eigen::Map<const Eigen::Vector3d> half_size(m.geom_size + 3 * geom);
     for (double sx : {-1.0, 1.0}) {
       for (double sy : {-1.0, 1.0}) {

@@ -2,8 +2,8 @@
 // controller model split, seeded noise, NaN injection, actuation latency, the command envelope,
 // terrain and the parallel runner. The full sweeps are `lipwalk experiment robustness`.
 
-#include "sim_testing.h"
 #include "sim/robustness.h"
+#include "sim_testing.h"
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -14,11 +14,11 @@
 #include <random>
 #include <sstream>
 
+#include "common/data_dir.h"
 #include "common/error.h"
 #include "sim/mujoco_robot.h"
 #include "sim/walk_runner.h"
 #include "sim/world.h"
-#include "common/data_dir.h"
 
 namespace lipwalk::sim {
 namespace {
@@ -53,7 +53,7 @@ TEST(RobustnessTest, HugeLateralPushFallsAndIsDetected) {
   // Damping mode, then the run stops 0.5 s after the fall.
   EXPECT_EQ(summary.counters.mode, control::GaitMode::kDamping);
   EXPECT_NEAR(summary.duration_s, summary.fall_time_s + 0.5, 2e-3);
-  EXPECT_NE(SummaryJson(summary).find("\"fall_time_s\": " ), std::string::npos);
+  EXPECT_NE(SummaryJson(summary).find("\"fall_time_s\": "), std::string::npos);
 }
 
 TEST(RobustnessTest, PayloadChangesTheWorldOnly) {
@@ -67,8 +67,7 @@ TEST(RobustnessTest, PayloadChangesTheWorldOnly) {
   ApplyWorld(scenario, &world);
   const int torso = world.torso_body();
   EXPECT_NEAR(world.mj().body_mass[torso], controller.mj().body_mass[torso] + 10.0, 1e-12);
-  EXPECT_NEAR(world.mj().body_ipos[3 * torso], controller.mj().body_ipos[3 * torso] + 0.03,
-              1e-12);
+  EXPECT_NEAR(world.mj().body_ipos[3 * torso], controller.mj().body_ipos[3 * torso] + 0.03, 1e-12);
   // The derived constants follow: the whole robot is 10 kg heavier in the world.
   EXPECT_NEAR(world.mj().body_subtreemass[torso], controller.mj().body_subtreemass[torso] + 10.0,
               1e-9);
@@ -98,7 +97,8 @@ TEST(RobustnessTest, SensorNoiseIsSeeded) {
 
 TEST(RobustnessTest, ShortInvalidMeasurementBurstIsHeldAndCounted) {
   WalkConfig scenario = Walk(0.1, 5.0);
-  scenario.world.measurement_fault = MeasurementFault{4.0, control::kMaxConsecutiveInvalidMeasurements - 1};
+  scenario.world.measurement_fault =
+      MeasurementFault{4.0, control::kMaxConsecutiveInvalidMeasurements - 1};
   const WalkSummary summary = RunWalk(scenario, {}, {});
   EXPECT_EQ(summary.counters.invalid_measurements, control::kMaxConsecutiveInvalidMeasurements - 1);
   EXPECT_FALSE(summary.fault_stop);
@@ -114,8 +114,8 @@ TEST(RobustnessTest, PersistentInvalidMeasurementsEndInDampingWithoutCrash) {
   EXPECT_TRUE(summary.counters.invalid_measurement_fault);
   EXPECT_EQ(summary.counters.mode, control::GaitMode::kDamping);
   // N invalid ticks in a row, then damping; the run stops 0.5 s later (every tick counted).
-  EXPECT_NEAR(summary.fault_time_s,
-              4.0 + 1e-3 * control::kMaxConsecutiveInvalidMeasurements, 2.5e-3);
+  EXPECT_NEAR(summary.fault_time_s, 4.0 + 1e-3 * control::kMaxConsecutiveInvalidMeasurements,
+              2.5e-3);
   EXPECT_NEAR(summary.duration_s, summary.fault_time_s + 0.5, 2e-3);
   EXPECT_GE(summary.counters.invalid_measurements, 200);
   EXPECT_NE(SummaryJson(summary).find("\"fault_stop\": true"), std::string::npos);
@@ -160,10 +160,10 @@ double FieldHeightAt(const robot::RobotModel& model, double x, double y) {
   const int f = m.geom_dataid[geom];
   const int cols = m.hfield_ncol[f], rows = m.hfield_nrow[f];
   const double* size = m.hfield_size + 4 * f;
-  const int c = static_cast<int>(std::lround((x - m.geom_pos[3 * geom] + size[0]) /
-                                             (2 * size[0]) * (cols - 1)));
-  const int r = static_cast<int>(std::lround((y - m.geom_pos[3 * geom + 1] + size[1]) /
-                                             (2 * size[1]) * (rows - 1)));
+  const int c = static_cast<int>(
+      std::lround((x - m.geom_pos[3 * geom] + size[0]) / (2 * size[0]) * (cols - 1)));
+  const int r = static_cast<int>(
+      std::lround((y - m.geom_pos[3 * geom + 1] + size[1]) / (2 * size[1]) * (rows - 1)));
   return m.geom_pos[3 * geom + 2] + size[2] * m.hfield_data[m.hfield_adr[f] + r * cols + c];
 }
 

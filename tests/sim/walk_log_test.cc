@@ -34,9 +34,7 @@ std::set<std::string> TableNames() {
   return names;
 }
 
-TEST(WalkLogTest, ColumnNamesAreUnique) {
-  EXPECT_EQ(TableNames().size(), LogColumns().size());
-}
+TEST(WalkLogTest, ColumnNamesAreUnique) { EXPECT_EQ(TableNames().size(), LogColumns().size()); }
 
 TEST(WalkLogTest, HeaderAndRowsFollowTheTable) {
   WalkConfig scenario;
@@ -87,8 +85,8 @@ TEST(WalkLogTest, EveryColumnTheScriptsReadIsInTheTable) {
   int used = 0;
   for (std::string script, column; lines >> script >> column; ++used) {
     scripts_seen.insert(script);
-    EXPECT_TRUE(table.count(column)) << script << " reads column '" << column
-                                     << "', which the log does not have";
+    EXPECT_TRUE(table.count(column))
+        << script << " reads column '" << column << "', which the log does not have";
   }
   EXPECT_EQ(scripts_seen.size(), 3u) << output;
   EXPECT_GT(used, 10);

@@ -83,8 +83,8 @@ TEST(WalkLoopTest, ReadsStepsWritesAndCallsItsPartsInOrder) {
   for (int tick = 0; tick < 3; ++tick) {
     calls.clear();
     loop.Tick();
-    EXPECT_EQ(calls, (std::vector<std::string>{"read", "a.before", "b.before", "write",
-                                               "a.after", "b.after"}));
+    EXPECT_EQ(calls, (std::vector<std::string>{"read", "a.before", "b.before", "write", "a.after",
+                                               "b.after"}));
     EXPECT_EQ(second.last_torque_, backend.written_);
     EXPECT_EQ(second.last_requested_vx_mps_, 0.25);
   }

@@ -2,15 +2,15 @@
 // each, so CI stays fast). The long ones run with scripts/acceptance.sh. Every check reads what
 // the simulation did (base motion, falls), never what the controller says about itself.
 
-#include "sim_testing.h"
 #include "sim/walk_runner.h"
+#include "sim_testing.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <cmath>
 #include <vector>
 
 namespace lipwalk::sim {
@@ -25,8 +25,7 @@ WalkConfig Scenario(double duration_s, double vx_mps, double vy_mps) {
   WalkConfig scenario;
   scenario.sim.duration_s = duration_s;
   // The controller stands 1 s and steps in place 2 s before the command applies.
-  scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0},
-                      CommandSegment{3.0, vx_mps, vy_mps, 0.0}};
+  scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0}, CommandSegment{3.0, vx_mps, vy_mps, 0.0}};
   return scenario;
 }
 
@@ -122,8 +121,8 @@ TEST(WalkRunnerTest, ACleanStopEndsSteppingInPlace) {
   // Stepping in place over the last two seconds: the base stays within 10 cm.
   const auto log = ReadLogColumns(dir / "log.csv", {"t", "base_x", "base_y"});
   const std::vector<double>& t = log.at("t");
-  const std::size_t first = std::lower_bound(t.begin(), t.end(), scenario.sim.duration_s - 2.0) -
-                            t.begin();
+  const std::size_t first =
+      std::lower_bound(t.begin(), t.end(), scenario.sim.duration_s - 2.0) - t.begin();
   ASSERT_GT(t.size() - first, 50u);
   const std::size_t last = t.size() - 1;
   EXPECT_LT(std::hypot(log.at("base_x")[last] - log.at("base_x")[first],
@@ -235,15 +234,16 @@ TEST_P(EnvelopeTest, WalksTheCommand) {
   EXPECT_EQ(summary.counters.command_clamps, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Commands, EnvelopeTest,
-    ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0},
-                      EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
-                      EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
-                      EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
-                      EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
-                      EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
-    [](const ::testing::TestParamInfo<EnvelopeCase>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Commands, EnvelopeTest,
+                         ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0},
+                                           EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
+                                           EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
+                                           EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
+                                           EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
+                                           EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
+                         [](const ::testing::TestParamInfo<EnvelopeCase>& info) {
+                           return info.param.name;
+                         });
 
 }  // namespace
 }  // namespace lipwalk::sim

@@ -61,8 +61,7 @@ void CheckScalarBezierAgainstDeCasteljau(std::mt19937_64& rng) {
     if constexpr (kCount >= 2) {
       constexpr double n = static_cast<double>(kCount - 1);
       EXPECT_NEAR(Bezier(control, 0.0, 1), n * (control[1] - control[0]), 1e-12);
-      EXPECT_NEAR(Bezier(control, 1.0, 1), n * (control[kCount - 1] - control[kCount - 2]),
-                  1e-12);
+      EXPECT_NEAR(Bezier(control, 1.0, 1), n * (control[kCount - 1] - control[kCount - 2]), 1e-12);
     }
     // A polynomial of degree n has a zero derivative of order n + 1.
     EXPECT_EQ(Bezier(control, s, static_cast<int>(kCount)), 0.0);
