@@ -11,7 +11,7 @@ fuzz_seconds=${LIPWALK_FUZZ_SECONDS:-60}
 
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIPWALK_SANITIZE=ON \
   -DLIPWALK_BUILD_BENCHMARKS=OFF >/dev/null
-stages=(lip adaptation qp robot trajectory ik config sim)
+stages=(lip adaptation qp robot trajectory ik control config sim)
 targets=()
 for stage in "${stages[@]}"; do targets+=("test_$stage"); done
 cmake --build "$build_dir" -j "$(nproc)" --target "${targets[@]}"
@@ -26,7 +26,8 @@ echo "== fuzzing the configuration loader for ${fuzz_seconds} s"
 fuzz_dir="$build_dir/fuzz"
 mkdir -p "$fuzz_dir/corpus"
 clang++-14 -std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -I "$here/src" \
-  "$here/fuzz/config_fuzzer.cc" "$here"/src/config/*.cc -lyaml-cpp -o "$fuzz_dir/config_fuzzer"
+  -I /usr/include/eigen3 -DLIPWALK_SOURCE_DIR="\"$here\"" \
+  "$here/fuzz/config_fuzzer.cc" "$here"/src/config/*.cc "$here"/src/common/*.cc -lyaml-cpp -o "$fuzz_dir/config_fuzzer"
 "$fuzz_dir/config_fuzzer" -max_total_time="$fuzz_seconds" -timeout=5 -rss_limit_mb=2048 \
   -dict="$here/fuzz/config.dict" -artifact_prefix="$fuzz_dir/" -print_final_stats=1 \
   "$fuzz_dir/corpus" "$here/configs" 2>&1 | tail -n 15
