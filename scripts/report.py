@@ -157,9 +157,11 @@ def full_window_only(np, t, values, window_s):
 def plot_velocity(plt, np, log, events, out):
     t = np.asarray(log["t"])
     # Average over one stride (two steps) so that the lateral sway cancels; 1 s without steps.
+    # The mean step, not the median: the log's 10 ms samples quantize each step (0.28 or 0.29 s
+    # for 0.285 s), and a window a sample off the stride leaves a beat of the sway in the plot.
     if len(events) >= 3:
         step_durations = np.diff(t[events])
-        window = 2.0 * float(np.median(step_durations))
+        window = 2.0 * float(np.mean(step_durations))
     else:
         window = 1.0
     fig, axes = plt.subplots(2, 1, figsize=(11, 6.5), sharex=True)
