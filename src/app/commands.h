@@ -16,6 +16,7 @@ void RegisterVideoCommand(CLI::App& app);       // `video`             (cli_vide
 void RegisterViewCommand(CLI::App& app);        // `view`              (cli_view.cc)
 void RegisterReportCommand(CLI::App& app);      // `report`            (cli_report.cc)
 void RegisterExperimentCommand(CLI::App& app);  // `experiment`        (cli_experiment.cc)
+void RegisterModelCommand(CLI::App& app);       // `model stand`       (cli_model.cc)
 
 // Runs `<python> <DataDir()>/scripts/<script> <args...>` (python: $LIPWALK_PYTHON, else
 // /usr/bin/python3) and returns its exit code. Throws RunError if the script or the interpreter

@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
   lipwalk::app::RegisterViewCommand(app);
   lipwalk::app::RegisterReportCommand(app);
   lipwalk::app::RegisterExperimentCommand(app);
+  lipwalk::app::RegisterModelCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
