@@ -31,6 +31,11 @@ void IkSolver::AddConstraint(Constraint* constraint) {
   constraints_.push_back(constraint);
 }
 
+void IkSolver::set_eliminate_base(bool eliminate) {
+  RequireOpen();
+  eliminate_base_ = eliminate;
+}
+
 void IkSolver::Finalize() {
   RequireOpen();
   int dense_rows = 0;
@@ -48,39 +53,51 @@ void IkSolver::Finalize() {
   task_targets_.setZero(dense_rows);
   coordinate_targets_.setZero(coordinate_rows);
   pinned_.assign(nv_, 0);
-  problem_.Resize(nv_, equalities, inequalities);
-  qp_solver_ = std::make_unique<qp::DenseQpSolver>(nv_, equalities, inequalities, options_);
+  if (!eliminate_base_) {
+    problem_.Resize(nv_, equalities, inequalities);
+    qp_solver_ = std::make_unique<qp::DenseQpSolver>(nv_, equalities, inequalities, options_);
+    return;
+  }
+  if (nv_ <= kBaseDofs || constraints_.empty() ||
+      constraints_.front()->equality_rows() < kBaseDofs) {
+    throw std::logic_error(
+        "IkSolver: base elimination needs nv > 6 and a first constraint with >= 6 equality rows");
+  }
+  // Coordinate rows on a base coordinate become dense rows on the joints.
+  int base_coordinate_rows = 0;
+  for (const Task* task : tasks_) {
+    if (!task->is_coordinate_task()) continue;
+    for (int row = 0; row < task->rows(); ++row) {
+      if (task->coordinate_dof(row) < kBaseDofs) ++base_coordinate_rows;
+    }
+  }
+  const int joints = nv_ - kBaseDofs;
+  full_eq_matrix_.setZero(equalities, nv_);
+  full_eq_rhs_.setZero(equalities);
+  full_ineq_matrix_.setZero(inequalities, nv_);
+  full_lower_.setZero(nv_);
+  full_upper_.setZero(nv_);
+  base_map_.setZero(kBaseDofs, joints);
+  base_offset_.setZero();
+  reduced_rows_.setZero(dense_rows + base_coordinate_rows, joints);
+  reduced_targets_.setZero(dense_rows + base_coordinate_rows);
+  full_solution_.setZero(nv_);
+  problem_.Resize(joints, equalities - kBaseDofs, inequalities);
+  qp_solver_ = std::make_unique<qp::DenseQpSolver>(joints, equalities - kBaseDofs, inequalities,
+                                                   options_);
 }
 
 void IkSolver::Build(robot::Kinematics& kinematics,
                      const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
   if (!finalized()) throw std::logic_error("IkSolver: Solve before Finalize()");
+  if (eliminate_base_) {
+    BuildReduced(kinematics, qpos_reference);
+    return;
+  }
   qp::DenseQpProblem& problem = problem_;
 
   // --- Dense tasks: J and v written in place, then each kept row scaled by sqrt(w) ----------
-  int count = 0;
-  for (Task* task : tasks_) {
-    if (task->is_coordinate_task()) continue;
-    const int rows = task->rows();
-    bool any_weight = false;
-    for (int row = 0; row < rows; ++row) any_weight = any_weight || task->weight(row) > 0.0;
-    if (!any_weight) continue;
-    task->Compute(kinematics, task_rows_.middleRows(count, rows),
-                  task_targets_.segment(count, rows));
-    const int first = count;
-    for (int row = 0; row < rows; ++row) {
-      const double weight = task->weight(row);
-      if (!(weight > 0.0)) continue;
-      if (count != first + row) {  // close the gap of a left-out row
-        task_rows_.row(count) = task_rows_.row(first + row);
-        task_targets_(count) = task_targets_(first + row);
-      }
-      const double scale = std::sqrt(weight);
-      task_rows_.row(count) *= scale;
-      task_targets_(count) *= scale;
-      ++count;
-    }
-  }
+  const int count = StackDenseTasks(kinematics);
   task_row_count_ = count;
   const auto rows = task_rows_.topRows(count);
   problem.hessian.noalias() = rows.transpose() * rows;
@@ -136,10 +153,158 @@ void IkSolver::Build(robot::Kinematics& kinematics,
   }
 }
 
+int IkSolver::StackDenseTasks(robot::Kinematics& kinematics) {
+  int count = 0;
+  for (Task* task : tasks_) {
+    if (task->is_coordinate_task()) continue;
+    const int rows = task->rows();
+    bool any_weight = false;
+    for (int row = 0; row < rows; ++row) any_weight = any_weight || task->weight(row) > 0.0;
+    if (!any_weight) continue;
+    task->Compute(kinematics, task_rows_.middleRows(count, rows),
+                  task_targets_.segment(count, rows));
+    const int first = count;
+    for (int row = 0; row < rows; ++row) {
+      const double weight = task->weight(row);
+      if (!(weight > 0.0)) continue;
+      if (count != first + row) {  // close the gap of a left-out row
+        task_rows_.row(count) = task_rows_.row(first + row);
+        task_targets_(count) = task_targets_(first + row);
+      }
+      const double scale = std::sqrt(weight);
+      task_rows_.row(count) *= scale;
+      task_targets_(count) *= scale;
+      ++count;
+    }
+  }
+  return count;
+}
+
+void IkSolver::BuildReduced(robot::Kinematics& kinematics,
+                            const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
+  constexpr int b = kBaseDofs;
+  const int joints = nv_ - b;
+  qp::DenseQpProblem& problem = problem_;
+
+  // --- Constraints over all coordinates --------------------------------------------------------
+  int equality = 0;
+  int inequality = 0;
+  for (char& pinned : pinned_) pinned = 0;
+  for (Constraint* constraint : constraints_) {
+    const int eq_rows = constraint->equality_rows();
+    if (eq_rows > 0) {
+      constraint->ComputeEqualities(kinematics, full_eq_matrix_.middleRows(equality, eq_rows),
+                                    full_eq_rhs_.segment(equality, eq_rows));
+      equality += eq_rows;
+    }
+    for (int k = 0; k < constraint->pinned_dof_count(); ++k) {
+      pinned_[constraint->pinned_dof(k)] = 1;
+    }
+    const int ineq_rows = constraint->inequality_rows();
+    if (ineq_rows > 0) {
+      constraint->ComputeInequalities(kinematics, qpos_reference,
+                                      full_ineq_matrix_.middleRows(inequality, ineq_rows),
+                                      problem.ineq_lower.segment(inequality, ineq_rows),
+                                      problem.ineq_upper.segment(inequality, ineq_rows));
+      inequality += ineq_rows;
+    }
+  }
+  full_lower_.setConstant(-kInfinity);
+  full_upper_.setConstant(kInfinity);
+  for (Constraint* constraint : constraints_) {
+    if (constraint->has_bounds()) {
+      constraint->ComputeBounds(kinematics, qpos_reference, pinned_.data(), full_lower_,
+                                full_upper_);
+    }
+  }
+  base_bounded_ = false;
+  for (int dof = 0; dof < b; ++dof) {
+    base_bounded_ = base_bounded_ || full_lower_(dof) != -kInfinity || full_upper_(dof) != kInfinity;
+  }
+  problem.lower = full_lower_.tail(joints);
+  problem.upper = full_upper_.tail(joints);
+
+  // --- The base from the joints: qdot_b = -E_b^-1 E_j qdot_j + E_b^-1 b ------------------------
+  // E_b is a rigid motion's Jacobian block (identity and rotations): well conditioned, so its
+  // explicit inverse is as good as a solve, and a fixed-size one allocates nothing.
+  base_lu_.compute(full_eq_matrix_.topLeftCorner<b, b>());
+  const BaseMatrix inverse = base_lu_.inverse();
+  base_map_.noalias() = inverse * full_eq_matrix_.topRightCorner(b, joints);
+  base_map_ *= -1.0;
+  base_offset_.noalias() = inverse * full_eq_rhs_.head<b>();
+
+  // The other rows M qdot = M_j qdot_j + M_b (base_map qdot_j + base_offset).
+  const int rest = equality - b;
+  if (rest > 0) {
+    const auto rows = full_eq_matrix_.bottomRows(rest);
+    problem.eq_matrix = rows.rightCols(joints);
+    problem.eq_matrix.noalias() += rows.leftCols<b>() * base_map_;
+    problem.eq_rhs = full_eq_rhs_.tail(rest);
+    problem.eq_rhs.noalias() -= rows.leftCols<b>() * base_offset_;
+  }
+  if (inequality > 0) {
+    problem.ineq_matrix = full_ineq_matrix_.rightCols(joints);
+    problem.ineq_matrix.noalias() += full_ineq_matrix_.leftCols<b>() * base_map_;
+    for (int row = 0; row < inequality; ++row) {
+      const double shift = full_ineq_matrix_.row(row).head<b>().dot(base_offset_);
+      problem.ineq_lower(row) -= shift;
+      problem.ineq_upper(row) -= shift;
+    }
+  }
+
+  // --- Dense tasks, mapped; coordinate rows on the base as dense rows ---------------------------
+  const int count = StackDenseTasks(kinematics);
+  task_row_count_ = count;
+  {
+    const auto rows = task_rows_.topRows(count);
+    reduced_rows_.topRows(count) = rows.rightCols(joints);
+    reduced_rows_.topRows(count).noalias() += rows.leftCols<b>() * base_map_;
+    reduced_targets_.head(count) = task_targets_.head(count);
+    reduced_targets_.head(count).noalias() -= rows.leftCols<b>() * base_offset_;
+  }
+  int reduced_count = count;
+  // Coordinate rows: on the diagonal for a joint, a dense row base_map_.row(dof) for the base.
+  problem.hessian.setZero();
+  problem.gradient.setZero();
+  for (Task* task : tasks_) {
+    if (!task->is_coordinate_task()) continue;
+    const int rows = task->rows();
+    Eigen::Ref<Eigen::VectorXd> target = coordinate_targets_.head(rows);
+    task->ComputeTargetVelocity(kinematics, target);
+    for (int row = 0; row < rows; ++row) {
+      const int dof = task->coordinate_dof(row);
+      const double weight = task->weight(row);
+      if (dof >= b) {
+        problem.hessian(dof - b, dof - b) += weight;
+        problem.gradient(dof - b) -= weight * target(row);
+      } else {
+        const double scale = std::sqrt(weight);
+        reduced_rows_.row(reduced_count) = scale * base_map_.row(dof);
+        reduced_targets_(reduced_count) = scale * (target(row) - base_offset_(dof));
+        ++reduced_count;
+      }
+    }
+  }
+  const auto rows = reduced_rows_.topRows(reduced_count);
+  problem.hessian.noalias() += rows.transpose() * rows;
+  problem.gradient.noalias() -= rows.transpose() * reduced_targets_.head(reduced_count);
+}
+
 qp::QpResult IkSolver::Solve(robot::Kinematics& kinematics,
                              const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
   Build(kinematics, qpos_reference);
-  return qp_solver_->Solve(problem_);
+  if (!eliminate_base_) return qp_solver_->Solve(problem_);
+  if (base_bounded_) {
+    qp::QpResult invalid;
+    invalid.status = qp::QpStatus::kInvalidInput;
+    return invalid;
+  }
+  const qp::QpResult result = qp_solver_->Solve(problem_);
+  const Eigen::VectorXd& joints = qp_solver_->solution();
+  full_solution_.tail(nv_ - kBaseDofs) = joints;
+  full_solution_.head<kBaseDofs>() = base_offset_;
+  full_solution_.head<kBaseDofs>().noalias() += base_map_ * joints;
+  return result;
 }
 
 }  // namespace lipwalk::ik

@@ -14,11 +14,20 @@
 // must outlive it, and their targets may be changed between solves), Finalize() once (this
 // allocates every buffer and the QP solver for exactly those rows), then Solve() every tick.
 // Solve() allocates nothing; the QP is warm started from the previous solve.
+//
+// Base elimination (set_eliminate_base(true) before Finalize()): the first constraint's first 6
+// equality rows E_b qdot_b + E_j qdot_j = b (a foot contact; E_b is the 6 x 6 block of the
+// floating base's qvel coordinates 0..5, invertible for a rigid contact) are solved for the base,
+// qdot_b = E_b^-1 (b - E_j qdot_j), and substituted into everything else: the QP is then the same
+// problem in the joint velocities qdot_j only (nv - 6 variables, 6 equalities fewer), whose
+// solution solution() expands back to all nv coordinates. problem() is that reduced QP. The base
+// must be unbounded (a finite bound on a base coordinate gives kInvalidInput).
 
 #include <memory>
 #include <vector>
 
 #include <Eigen/Core>
+#include <Eigen/LU>
 
 #include "ik/constraint.h"
 #include "ik/task.h"
@@ -39,6 +48,8 @@ class IkSolver {
   // Registration, before Finalize() (std::logic_error after). Not owned; null is an error.
   void AddTask(Task* task);
   void AddConstraint(Constraint* constraint);
+  void set_eliminate_base(bool eliminate);
+  bool eliminate_base() const { return eliminate_base_; }
   void Finalize();
   bool finalized() const { return qp_solver_ != nullptr; }
 
@@ -51,7 +62,11 @@ class IkSolver {
   void Build(robot::Kinematics& kinematics,
              const Eigen::Ref<const Eigen::VectorXd>& qpos_reference);
 
-  const Eigen::VectorXd& solution() const { return qp_solver_->solution(); }
+  // All nv coordinates (the base expanded from the joints when it is eliminated).
+  const Eigen::VectorXd& solution() const {
+    return eliminate_base_ ? full_solution_ : qp_solver_->solution();
+  }
+  // The QP solved: in the joint velocities (qvel coordinates 6..nv-1) when the base is eliminated.
   const qp::DenseQpProblem& problem() const { return problem_; }
   qp::DenseQpSolver& qp_solver() { return *qp_solver_; }
   const std::vector<Task*>& tasks() const { return tasks_; }
@@ -61,6 +76,11 @@ class IkSolver {
 
  private:
   void RequireOpen() const;
+  // The dense tasks' rows (sqrt(w) scaled, zero weights left out) into task_rows_; their count.
+  int StackDenseTasks(robot::Kinematics& kinematics);
+  // The stacking of Build() for the eliminated base (see the header comment).
+  void BuildReduced(robot::Kinematics& kinematics,
+                    const Eigen::Ref<const Eigen::VectorXd>& qpos_reference);
 
   int nv_;
   qp::QpOptions options_;
@@ -74,6 +94,24 @@ class IkSolver {
   std::vector<char> pinned_;  // by qvel coordinate: fixed by an equality
   qp::DenseQpProblem problem_;
   std::unique_ptr<qp::DenseQpSolver> qp_solver_;
+
+  // Base elimination: the constraints' rows over all nv coordinates, then mapped.
+  static constexpr int kBaseDofs = 6;
+  using BaseMatrix = Eigen::Matrix<double, kBaseDofs, kBaseDofs>;
+  bool eliminate_base_ = false;
+  bool base_bounded_ = false;  // the last Build() found a finite bound on a base coordinate
+  Eigen::MatrixXd full_eq_matrix_;
+  Eigen::VectorXd full_eq_rhs_;
+  Eigen::MatrixXd full_ineq_matrix_;
+  Eigen::VectorXd full_lower_;
+  Eigen::VectorXd full_upper_;
+  Eigen::PartialPivLU<BaseMatrix> base_lu_;
+  // qdot_b = base_map_ qdot_j + base_offset_.
+  Eigen::Matrix<double, kBaseDofs, Eigen::Dynamic> base_map_;
+  Eigen::Matrix<double, kBaseDofs, 1> base_offset_;
+  RowMajorMatrix reduced_rows_;  // the dense task rows (and base coordinate rows) on qdot_j
+  Eigen::VectorXd reduced_targets_;
+  Eigen::VectorXd full_solution_;
 };
 
 }  // namespace lipwalk::ik

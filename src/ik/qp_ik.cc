@@ -62,6 +62,9 @@ struct QpInverseKinematics::WalkingSets {
     single_support.AddConstraint(&stance_contact);
     single_support.AddConstraint(&passive_ankle);
     single_support.AddConstraint(&limits);
+    // The stance contact (the first constraint) ties the base to the joints: a QP in the joint
+    // velocities only, the same problem with 6 variables and 6 equalities fewer.
+    single_support.set_eliminate_base(true);
     single_support.Finalize();
 
     for (Task* task : std::initializer_list<Task*>{&com_standing, &torso, &damping, &posture}) {
@@ -70,6 +73,7 @@ struct QpInverseKinematics::WalkingSets {
     double_support.AddConstraint(&stance_contact);
     double_support.AddConstraint(&other_contact);
     double_support.AddConstraint(&limits);
+    double_support.set_eliminate_base(true);
     double_support.Finalize();
   }
 

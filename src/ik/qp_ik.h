@@ -114,7 +114,8 @@ class QpInverseKinematics {
                         const Eigen::Ref<const Eigen::VectorXd>& qpos_reference);
 
   const IkSettings& settings() const { return settings_; }
-  // The QP of the last Solve(), for benchmarks and tests that re-solve it.
+  // The QP of the last Solve(), for benchmarks and tests that re-solve it: in the joint
+  // velocities (qvel coordinates 6..nv-1), the base eliminated with the stance contact.
   const qp::DenseQpProblem& last_problem(bool double_support) const;
   const Eigen::VectorXd& nominal_qpos() const { return nominal_qpos_; }
 

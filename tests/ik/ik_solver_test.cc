@@ -8,10 +8,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <random>
 #include <stdexcept>
+#include <string>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -149,7 +151,8 @@ TEST(IkSolverTest, StacksTheObjectiveAndConstraintsItsPiecesDefine) {
 // What a controller writes to use the generic API directly: the facade's single- and double-
 // support sets, made of the same pieces (the order of registration is the order of the rows).
 struct DirectWalkingIk {
-  explicit DirectWalkingIk(const IkSettings& s)
+  // eliminate_base: as the facade does (the base solved from the stance contact).
+  DirectWalkingIk(const IkSettings& s, bool eliminate_base)
       : com_walking(s.com_horizontal.weight, s.com_horizontal.gain_per_s),
         com_standing(s.com_horizontal_standing.weight, s.com_horizontal_standing.gain_per_s),
         torso(Model().torso_site(), s.torso_orientation.weight, s.torso_orientation.gain_per_s),
@@ -181,6 +184,7 @@ struct DirectWalkingIk {
     single_support->AddConstraint(&stance_contact);
     single_support->AddConstraint(&passive_ankle);
     single_support->AddConstraint(&limits);
+    single_support->set_eliminate_base(eliminate_base);
     single_support->Finalize();
     for (Task* task : {static_cast<Task*>(&com_standing), static_cast<Task*>(&torso),
                        static_cast<Task*>(&damping), static_cast<Task*>(&posture)}) {
@@ -189,6 +193,7 @@ struct DirectWalkingIk {
     double_support->AddConstraint(&stance_contact);
     double_support->AddConstraint(&swing_contact);
     double_support->AddConstraint(&limits);
+    double_support->set_eliminate_base(eliminate_base);
     double_support->Finalize();
   }
 
@@ -233,7 +238,7 @@ TEST(IkSolverTest, GenericSolverWithTheWalkingSetsReproducesTheFacadeBitForBit) 
   IkSettings settings;
   settings.dt_s = kDt;
   QpInverseKinematics facade(model, settings);
-  DirectWalkingIk direct(settings);
+  DirectWalkingIk direct(settings, true);
   Kinematics kinematics(model);
   std::mt19937_64 rng(99);
   Eigen::VectorXd qpos;
@@ -282,6 +287,82 @@ TEST(IkSolverTest, GenericSolverWithTheWalkingSetsReproducesTheFacadeBitForBit) 
   }
   EXPECT_EQ(single, 400);
   EXPECT_EQ(doubles, 200);
+}
+
+// The base eliminated with the stance contact (the facade's formulation) and the full QP in
+// all nv coordinates are the same problem: the same minimizer, to rounding, every tick of a
+// closed loop through single support on either foot and double support (12 contact rows, 6
+// of them eliminated), with velocity bounds active part of the time.
+TEST(IkSolverTest, EliminatedBaseGivesTheFullQpsSolution) {
+  const RobotModel& model = Model();
+  IkSettings settings;
+  settings.dt_s = kDt;
+  DirectWalkingIk full(settings, false);
+  DirectWalkingIk reduced(settings, true);
+  Kinematics kinematics(model);
+  std::mt19937_64 rng(7);
+  Eigen::VectorXd qpos;
+  Eigen::VectorXd qvel;
+  PerturbedState(rng, &qpos, &qvel);
+  kinematics.Update(qpos, qvel);
+  const Eigen::Vector3d com0 = kinematics.com_position_W();
+  const Eigen::Quaterniond torso0 = kinematics.site_pose(model.torso_site()).orientation_W();
+  double largest_error = 0.0;
+  int active_bounds = 0;
+  for (int tick = 0; tick < 600; ++tick) {
+    const int phase = (tick / 100) % 3;
+    IkTargets targets;
+    targets.double_support = phase == 2;
+    targets.stance = phase == 1 ? Side::kRight : Side::kLeft;
+    const double t = tick * kDt;
+    // Far targets in the first half of each phase: joint velocity limits become active.
+    const double reach = tick % 100 < 50 ? 0.3 : 0.0;
+    targets.com_position_W =
+        com0 + Eigen::Vector3d(0.02 * t + 0.5 * reach, 0.01 * std::sin(5 * t), -0.01 - reach);
+    targets.com_velocity_W = Eigen::Vector3d(0.02, 0.05 * std::cos(5 * t), 0.0);
+    targets.torso_orientation_W = torso0;
+    targets.torso_angular_velocity_W = Eigen::Vector3d(0.0, 0.0, 0.1);
+    const robot::FramePose swing =
+        kinematics.site_pose(model.sole_site(robot::Other(targets.stance)));
+    targets.swing_position_W = swing.position_W + Eigen::Vector3d(0.01 + reach, 0.0, 0.005);
+    targets.swing_velocity_W = Eigen::Vector3d(0.3, 0.0, 0.1);
+    targets.swing_orientation_W =
+        Eigen::Quaterniond(Eigen::AngleAxisd(0.02, Eigen::Vector3d::UnitZ())) *
+        swing.orientation_W();
+
+    IkSolver& a = full.Set(targets);
+    IkSolver& b = reduced.Set(targets);
+    ASSERT_EQ(a.Solve(kinematics, qpos).status, qp::QpStatus::kSolved) << "tick " << tick;
+    ASSERT_EQ(b.Solve(kinematics, qpos).status, qp::QpStatus::kSolved) << "tick " << tick;
+    ASSERT_EQ(b.problem().num_variables(), model.nv() - 6);
+    ASSERT_EQ(b.problem().num_equalities(), a.problem().num_equalities() - 6);
+    const Eigen::VectorXd& x = a.solution();
+    const Eigen::VectorXd& y = b.solution();
+    ASSERT_EQ(y.size(), model.nv());
+    const double error = (x - y).cwiseAbs().maxCoeff() / (1.0 + x.cwiseAbs().maxCoeff());
+    largest_error = std::max(largest_error, error);
+    EXPECT_LT(error, 1e-9) << "tick " << tick;
+    // The expanded solution keeps every contact row of the full problem.
+    const qp::DenseQpProblem& problem = a.problem();
+    EXPECT_LT((problem.eq_matrix * y - problem.eq_rhs).cwiseAbs().maxCoeff(), 1e-9)
+        << "tick " << tick;
+    for (int i = 0; i < model.nv(); ++i) {
+      EXPECT_GE(y(i), problem.lower(i) - 1e-9) << "tick " << tick;
+      EXPECT_LE(y(i), problem.upper(i) + 1e-9) << "tick " << tick;
+      if (std::isfinite(problem.lower(i)) &&
+          (std::abs(x(i) - problem.lower(i)) < 1e-9 || std::abs(x(i) - problem.upper(i)) < 1e-9)) {
+        ++active_bounds;
+      }
+    }
+
+    qvel = x;
+    mj_integratePos(&model.mj(), qpos.data(), qvel.data(), kDt);
+    kinematics.Update(qpos, qvel);
+  }
+  EXPECT_GT(active_bounds, 100);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", largest_error);
+  RecordProperty("largest_relative_error", text);
 }
 
 TEST(IkSolverTest, MisuseIsReported) {

@@ -582,9 +582,12 @@ TEST(QpIkOptimalityTest, SolutionSatisfiesKktAndMatchesAColdResolve) {
     kinematics.Update(qpos, qvel);
     const IkResult& result = ik.Solve(kinematics, targets, qpos);
     ASSERT_EQ(result.status, qp::QpStatus::kSolved) << "trial " << trial;
-    const Eigen::VectorXd x = result.qvel_desired;
-
     const qp::DenseQpProblem& problem = ik.last_problem(double_support);
+    // The QP is in the joint velocities (the base eliminated with the stance contact).
+    const int n = problem.num_variables();
+    ASSERT_EQ(n, nv - 6);
+    const Eigen::VectorXd x = result.qvel_desired.tail(n);
+
     qp::DenseQpSolver cold(problem.num_variables(), problem.num_equalities(),
                            problem.num_inequalities());
     const qp::QpResult cold_result = cold.Solve(problem, qp::QpStart::kCold);
@@ -601,7 +604,7 @@ TEST(QpIkOptimalityTest, SolutionSatisfiesKktAndMatchesAColdResolve) {
     EXPECT_LT(stationarity.cwiseAbs().maxCoeff(), 1e-6 * scale) << "trial " << trial;
     EXPECT_LT((problem.eq_matrix * x - problem.eq_rhs).cwiseAbs().maxCoeff(), 1e-9)
         << "trial " << trial;
-    for (int i = 0; i < nv; ++i) {
+    for (int i = 0; i < n; ++i) {
       const double y = cold.bound_multipliers()(i);
       const double width = 1e-7 * (1.0 + std::abs(x(i)));
       EXPECT_GE(x(i), problem.lower(i) - width) << "trial " << trial << " var " << i;
