@@ -53,7 +53,7 @@ nlohmann::json BenchIk(int repetitions) {
   std::vector<double> qp_us;
   tick_us.reserve(repetitions);
   qp_us.reserve(repetitions);
-  qp::DenseQpSolver resolver(model.nv(), 8, 0);
+  qp::DenseQpSolver resolver(model.nv() - 6, 2, 0);  // the IK's QP: joints only (base eliminated)
   for (int i = 0; i < repetitions; ++i) {
     Eigen::VectorXd qpos = stand;
     Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.nv());

@@ -219,7 +219,8 @@ void IkSolver::BuildReduced(robot::Kinematics& kinematics,
   }
   base_bounded_ = false;
   for (int dof = 0; dof < b; ++dof) {
-    base_bounded_ = base_bounded_ || full_lower_(dof) != -kInfinity || full_upper_(dof) != kInfinity;
+    base_bounded_ =
+        base_bounded_ || full_lower_(dof) != -kInfinity || full_upper_(dof) != kInfinity;
   }
   problem.lower = full_lower_.tail(joints);
   problem.upper = full_upper_.tail(joints);
