@@ -193,7 +193,7 @@ void IkBuild(benchmark::State& state) {
   FrameContactConstraint stance(model, model.sole_site(Side::kLeft));
   FrameContactConstraint other(model, model.sole_site(Side::kRight));
   PassiveJointConstraint ankle(
-      {model.leg(Side::kLeft, robot::kAnklePitch), model.leg(Side::kLeft, robot::kAnkleRoll)});
+      {model.leg(Side::kLeft, robot::kFootMotorA), model.leg(Side::kLeft, robot::kFootMotorB)});
   JointLimitConstraint limits(model, s.dt_s);
   IkSolver solver(model.nv());
   solver.AddTask(&com);

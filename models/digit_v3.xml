@@ -49,6 +49,8 @@
       <geom class="visual" type="cylinder" pos="0.02 0 0.49" size="0.05 0.0325"/>
       <!-- IMU frame: x = torso up, y = torso left, z = torso backward (the public model's). -->
       <site name="torso/base/imu" pos="0 0 0" euler="0 -90 0" size="0.01"/>
+      <!-- The torso frame (x forward, y left, z up): the torso orientation task's frame (ours). -->
+      <site name="torso/base/frame" pos="0 0 0" size="0.005"/>
       <body name="left-leg/hip-roll" pos="-0.001 0.091 0" quat="0.694697 0.131892 -0.694697 -0.131892">
         <inertial pos="-0.001967 0.000244 0.031435" mass="0.915088" fullinertia="0.001017 0.001148 0.000766 -3e-06 1.3e-05 -4e-06"/>
         <joint name="left-leg/hip-roll" type="hinge" axis="0 0 1" range="-60 60" damping="1" armature="0.173823936" frictionloss="1"/>

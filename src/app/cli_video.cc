@@ -19,6 +19,7 @@
 #include "render/walk_video.h"
 #include "robot/robot_model.h"
 #include "sim/walk_runner.h"
+#include "sim/world.h"
 
 namespace lipwalk::app {
 namespace {
@@ -39,8 +40,7 @@ int RunVideoCommand(const VideoOptions& options) {
       ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
   // The renderer's own copy of the model: same geometry as the simulated world.
   const robot::RobotModel model =
-      robot::RobotModel::Load(walk_config.sim.model.empty() ? robot::RobotModel::DefaultScenePath()
-                                                            : walk_config.sim.model);
+      robot::RobotModel::Load(sim::ScenePath(walk_config), walk_config.robot);
   render::VideoSettings video_settings;
   video_settings.path = (std::filesystem::path(options.out_dir) / "walk.mp4").string();
   video_settings.width = options.width;

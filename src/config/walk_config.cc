@@ -113,9 +113,19 @@ void WorldConfig::Describe(Fields& f) {
   f.Section("measurement_fault", &S::measurement_fault, "invalid measurements from t_s on");
 }
 
+const settings::Names<robot::RobotKind>& RobotKindNames() {
+  static const settings::Names<robot::RobotKind> names = {
+      {robot::kRobotKindNames[0], robot::RobotKind::kDigitLike},
+      {robot::kRobotKindNames[1], robot::RobotKind::kDigitV3}};
+  return names;
+}
+
 template <class Fields>
 void WalkConfig::Describe(Fields& f) {
   using S = WalkConfig;
+  f.Choice("robot", &S::robot, RobotKindNames(),
+           "the robot (and the defaults of every other key); digit_v3: Agility's Digit v3 with "
+           "its closed chains and springs, digit_like: the open-chain stand-in");
   f.Section("sim", &S::sim, "simulation");
   f.List("command", &S::command, "piecewise-constant velocity schedule, sorted by t_s",
          schema::StrictlyIncreasing("t_s", &CommandSegment::t_s));
@@ -179,10 +189,59 @@ YAML::Node LoadOneDocument(const std::string& yaml_text, const schema::Where& wh
 
 }  // namespace
 
+WalkConfig RobotDefaults(robot::RobotKind kind) {
+  WalkConfig config;
+  config.robot = kind;
+  if (kind != robot::RobotKind::kDigitV3) return config;
+  // Digit v3 (docs/digit_v3.md, "Walking"): the stiff joint gains its compliant legs need, the
+  // toe motors for the swing foot.
+  config.pd.hip_roll = {600, 60};
+  config.pd.hip_yaw = {300, 20};
+  config.pd.hip_pitch = {600, 60};
+  config.pd.knee = {1400, 120};
+  config.pd.ankle = {400, 60};
+  config.pd.arm = {400, 40};
+  // The open-tree inverse dynamics ignores the rods' forces: no swing feed-forward.
+  config.pd.swing_feedforward = false;
+  config.gait.com_height_m = 0.90;
+  config.gait.swing_clearance_m = 0.07;
+  return config;
+}
+
+namespace {
+
+// The robot a configuration document names (digit_like when it names none); a bad value is
+// reported by the full parse that follows.
+robot::RobotKind RobotNamedIn(const YAML::Node& document) {
+  if (document.IsMap() && document["robot"] && document["robot"].IsScalar()) {
+    for (const auto& [name, kind] : RobotKindNames()) {
+      if (document["robot"].Scalar() == name) return kind;
+    }
+  }
+  return robot::RobotKind::kDigitLike;
+}
+
+// The leaves of `node` (maps recursed; scalars and lists whole) that differ from `reference`.
+YAML::Node Differences(const YAML::Node& node, const YAML::Node& reference) {
+  if (node.IsMap()) {
+    YAML::Node out(YAML::NodeType::Map);
+    for (const auto& item : node) {
+      const std::string key = item.first.Scalar();
+      const YAML::Node child = Differences(item.second, reference[key]);
+      if (!child.IsNull()) out[key] = child;
+    }
+    return out.size() > 0 ? out : YAML::Node();
+  }
+  const bool same = reference && YAML::Dump(node) == YAML::Dump(reference);
+  return same ? YAML::Node() : node;
+}
+
+}  // namespace
+
 WalkConfig ParseWalkConfig(const std::string& yaml_text, const std::string& source_name) {
   const schema::Where where(source_name);
   const YAML::Node document = LoadOneDocument(yaml_text, where);
-  WalkConfig config;
+  WalkConfig config = RobotDefaults(RobotNamedIn(document));
   schema::ParseStruct(document, where.At(document.Mark()), config);
   return config;
 }
@@ -255,6 +314,18 @@ void ApplyOverride(WalkConfig& config, const std::string& assignment,
   }
   WalkConfig edited = config;
   schema::ParseStruct(node, where, edited);
+  if (edited.robot != config.robot) {
+    // Rebase: what the configuration set away from the old robot's defaults, over the new one's.
+    const YAML::Node changed =
+        Differences(YAML::Load(ToYaml(config)), YAML::Load(ToYaml(RobotDefaults(config.robot))));
+    WalkConfig rebased = RobotDefaults(edited.robot);
+    if (changed.IsMap()) {
+      YAML::Node kept = changed;
+      kept.remove("robot");
+      schema::ParseStruct(kept, where, rebased);
+    }
+    edited = std::move(rebased);
+  }
   config = std::move(edited);
 }
 

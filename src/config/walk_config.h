@@ -13,6 +13,7 @@
 
 #include "config/world_config.h"
 #include "control/walking_settings.h"
+#include "robot/robot_model.h"
 
 namespace lipwalk::config {
 
@@ -54,7 +55,11 @@ struct Disturbance {
 // structs of the controller's stages themselves (control::WalkingSettings, its sections gait,
 // envelope, footstep, regulator, ik, pd): a WalkConfig is passed to the controller as it is, and
 // the simulation (sim::WalkSession) reads its sim, command, disturbances and world.
+//
+// `robot` picks the robot and the defaults of every other key (RobotDefaults): a file that says
+// `robot: digit_v3` and nothing else is Digit v3's tuned configuration.
 struct WalkConfig : control::WalkingSettings {
+  robot::RobotKind robot = robot::RobotKind::kDigitLike;
   SimConfig sim;
   std::vector<CommandSegment> command{CommandSegment{}};  // sorted by t_s
   std::vector<Disturbance> disturbances;
@@ -63,6 +68,9 @@ struct WalkConfig : control::WalkingSettings {
   template <class Fields>
   static void Describe(Fields& f);  // walk_config.cc
 };
+
+// The defaults of a robot: WalkConfig{} with that robot's tuned values (gains, gait).
+WalkConfig RobotDefaults(robot::RobotKind kind);
 
 // Reads and validates a configuration file. A missing key keeps its default; an empty or missing
 // list (command, disturbances) is the default list.
@@ -82,7 +90,8 @@ void ValidateWalkConfig(const WalkConfig& config, const std::string& source_name
 
 // Sets one key from "key.path=value", the value in YAML ("gait.step_time_s=0.35",
 // "command=[{t_s: 0, vx_mps: 0.2}]"), with the parser's checks; source_name starts the message
-// (the flag, typically). Other keys keep their current values.
+// (the flag, typically). Other keys keep their current values. "robot=..." changes the robot:
+// every key still at the old robot's default takes the new robot's default.
 void ApplyOverride(WalkConfig& config, const std::string& assignment,
                    const std::string& source_name);
 

@@ -31,10 +31,10 @@ JointOutput::JointOutput(const robot::RobotModel& model, const PdSettings& pd,
       const int a = model.leg(side, static_cast<robot::LegJoint>(j)).actuator_id;
       actuators_[a].gains = LegGains(pd, j);
       actuators_[a].leg = s;
-      actuators_[a].ankle = j == robot::kAnklePitch || j == robot::kAnkleRoll;
+      actuators_[a].ankle = j == robot::kFootMotorA || j == robot::kFootMotorB;
     }
-    ankles_[s] = {model.leg(side, robot::kAnklePitch).actuator_id,
-                  model.leg(side, robot::kAnkleRoll).actuator_id};
+    ankles_[s] = {model.leg(side, robot::kFootMotorA).actuator_id,
+                  model.leg(side, robot::kFootMotorB).actuator_id};
   }
 }
 

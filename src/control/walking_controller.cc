@@ -12,6 +12,7 @@ using robot::Side;
 
 bool AllFinite(const Measurement& m) {
   return m.joint_position_rad.allFinite() && m.joint_velocity_radps.allFinite() &&
+         m.passive_position_rad.allFinite() && m.passive_velocity_radps.allFinite() &&
          m.imu_orientation_W.coeffs().allFinite() && m.imu_angular_velocity_B.allFinite() &&
          m.base_position_W.allFinite() && m.base_linear_velocity_W.allFinite() &&
          std::isfinite(m.time_s);
@@ -72,9 +73,16 @@ bool WalkingController::LoadMeasurement(const Measurement& m) {
     qpos_(joint.qpos_address) = m.joint_position_rad(a);
     qvel_(joint.dof_address) = m.joint_velocity_radps(a);
   }
+  for (int p = 0; p < model_->passive_joint_count(); ++p) {
+    const robot::JointIndex& joint = model_->passive(p);
+    qpos_(joint.qpos_address) = m.passive_position_rad(p);
+    qvel_(joint.dof_address) = m.passive_velocity_radps(p);
+  }
   foot_contact_[0] = m.foot_contact[0];
   foot_contact_[1] = m.foot_contact[1];
-  kinematics_.Update(qpos_, qvel_);
+  // Digit v3's rods are not measured: the kinematics places them from the closures.
+  kinematics_.UpdatePlacingRods(qpos_, qvel_);
+  if (!model_->rods().empty()) qpos_ = kinematics_.qpos();
   return true;
 }
 

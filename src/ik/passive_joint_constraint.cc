@@ -2,8 +2,12 @@
 
 namespace lipwalk::ik {
 
-PassiveJointConstraint::PassiveJointConstraint(const std::vector<robot::JointIndex>& joints)
-    : Constraint("passive_joints", static_cast<int>(joints.size()), 0, false), joints_(joints) {}
+PassiveJointConstraint::PassiveJointConstraint(const std::vector<robot::JointIndex>& joints,
+                                               Rate rate)
+    : Constraint(rate == Rate::kAsMeasured ? "passive_joints" : "held_joints",
+                 static_cast<int>(joints.size()), 0, false),
+      joints_(joints),
+      rate_(rate) {}
 
 void PassiveJointConstraint::ComputeEqualities(robot::Kinematics& kinematics,
                                                Eigen::Ref<Eigen::MatrixXd> matrix,
@@ -14,7 +18,7 @@ void PassiveJointConstraint::ComputeEqualities(robot::Kinematics& kinematics,
     // column.
     matrix.row(row).setZero();
     matrix(row, dof) = 1.0;
-    rhs(row) = kinematics.qvel()(dof);
+    rhs(row) = rate_ == Rate::kAsMeasured ? kinematics.qvel()(dof) : 0.0;
   }
 }
 

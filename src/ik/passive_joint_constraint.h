@@ -1,7 +1,8 @@
 #pragma once
 // Passive (unactuated) joints move as measured: qdot_j = qdot_measured_j, one row per joint. The
 // limp stance ankle in single support: its velocity is what it is, not the IK's to choose. The
-// joints are settable per row, so one constraint can follow whichever ankle stands.
+// joints are settable per row, so one constraint can follow whichever ankle stands. Or they are
+// held still (qdot_j = 0): springs.
 
 #include <vector>
 
@@ -12,7 +13,11 @@ namespace lipwalk::ik {
 
 class PassiveJointConstraint final : public Constraint {
  public:
-  explicit PassiveJointConstraint(const std::vector<robot::JointIndex>& joints);
+  // kAsMeasured: qdot_j = measured qdot_j (a limp joint). kHeldStill: qdot_j = 0 (a spring no
+  // motor drives, e.g. Digit v3's shin and heel springs: the IK must not plan with them).
+  enum class Rate { kAsMeasured, kHeldStill };
+  explicit PassiveJointConstraint(const std::vector<robot::JointIndex>& joints,
+                                  Rate rate = Rate::kAsMeasured);
 
   void set_joint(int row, const robot::JointIndex& joint) { joints_[row] = joint; }
   const robot::JointIndex& joint(int row) const { return joints_[row]; }
@@ -26,6 +31,7 @@ class PassiveJointConstraint final : public Constraint {
 
  private:
   std::vector<robot::JointIndex> joints_;
+  Rate rate_;
 };
 
 }  // namespace lipwalk::ik

@@ -1,6 +1,8 @@
 #include "ik/qp_ik.h"
 
 #include <initializer_list>
+#include <memory>
+#include <vector>
 
 #include "common/error.h"
 #include "ik/com_task.h"
@@ -11,6 +13,7 @@
 #include "ik/ik_solver.h"
 #include "ik/joint_limit_constraint.h"
 #include "ik/passive_joint_constraint.h"
+#include "ik/point_coincidence_constraint.h"
 #include "ik/posture_task.h"
 
 namespace lipwalk::ik {
@@ -44,8 +47,9 @@ struct QpInverseKinematics::WalkingSets {
         posture(model, settings.posture.weight, settings.posture.gain_per_s),
         stance_contact(model, model.sole_site(Side::kLeft)),
         other_contact(model, model.sole_site(Side::kRight)),
-        passive_ankle({model.leg(Side::kLeft, robot::kAnklePitch),
-                       model.leg(Side::kLeft, robot::kAnkleRoll)}),
+        passive_ankle({model.leg(Side::kLeft, robot::kFootMotorA),
+                       model.leg(Side::kLeft, robot::kFootMotorB)}),
+        springs(model.springs(), PassiveJointConstraint::Rate::kHeldStill),
         limits(model, settings.dt_s),
         single_support(model.nv(), QpOptionsOf(settings)),
         double_support(model.nv(), QpOptionsOf(settings)) {
@@ -54,6 +58,17 @@ struct QpInverseKinematics::WalkingSets {
       com->set_gain(2, settings.com_height.gain_per_s);
     }
     posture.set_arm_weight(settings.arm_posture.weight, settings.arm_posture.gain_per_s);
+    // Closed chains (Digit v3): each rod's end stays on the link it drives.
+    for (const robot::LoopClosure& c : model.closures()) {
+      closures.push_back(std::make_unique<PointCoincidenceConstraint>(
+          model,
+          BodyPoint{c.body1, Eigen::Vector3d(c.anchor1_B[0], c.anchor1_B[1], c.anchor1_B[2])},
+          BodyPoint{c.body2, Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2])}));
+    }
+    auto add_chain_constraints = [this](IkSolver& solver) {
+      if (springs.equality_rows() > 0) solver.AddConstraint(&springs);
+      for (auto& closure : closures) solver.AddConstraint(closure.get());
+    };
 
     for (Task* task : std::initializer_list<Task*>{&com_walking, &torso, &swing_position,
                                                    &swing_orientation, &damping, &posture}) {
@@ -61,6 +76,7 @@ struct QpInverseKinematics::WalkingSets {
     }
     single_support.AddConstraint(&stance_contact);
     single_support.AddConstraint(&passive_ankle);
+    add_chain_constraints(single_support);
     single_support.AddConstraint(&limits);
     // The stance contact (the first constraint) ties the base to the joints: a QP in the joint
     // velocities only, the same problem with 6 variables and 6 equalities fewer.
@@ -72,6 +88,7 @@ struct QpInverseKinematics::WalkingSets {
     }
     double_support.AddConstraint(&stance_contact);
     double_support.AddConstraint(&other_contact);
+    add_chain_constraints(double_support);
     double_support.AddConstraint(&limits);
     double_support.set_eliminate_base(true);
     double_support.Finalize();
@@ -94,8 +111,8 @@ struct QpInverseKinematics::WalkingSets {
     swing_orientation.set_site(model->sole_site(swing));
     swing_orientation.set_target(targets.swing_orientation_W, Eigen::Vector3d::Zero());
     // The stance ankle is unactuated: its velocity is what it is, not ours to choose.
-    passive_ankle.set_joint(0, model->leg(stance, robot::kAnklePitch));
-    passive_ankle.set_joint(1, model->leg(stance, robot::kAnkleRoll));
+    passive_ankle.set_joint(0, model->leg(stance, robot::kFootMotorA));
+    passive_ankle.set_joint(1, model->leg(stance, robot::kFootMotorB));
     return single_support;
   }
 
@@ -110,6 +127,8 @@ struct QpInverseKinematics::WalkingSets {
   FrameContactConstraint stance_contact;
   FrameContactConstraint other_contact;
   PassiveJointConstraint passive_ankle;
+  PassiveJointConstraint springs;
+  std::vector<std::unique_ptr<PointCoincidenceConstraint>> closures;
   JointLimitConstraint limits;
   IkSolver single_support;
   IkSolver double_support;

@@ -44,12 +44,12 @@ IkTermCatalog EveryTaskAndConstraintType(const robot::RobotModel& model, double 
       std::make_unique<FrameContactConstraint>(model, model.sole_site(Side::kLeft)));
   catalog.constraints.push_back(
       std::make_unique<PassiveJointConstraint>(std::vector<robot::JointIndex>{
-          model.leg(Side::kLeft, robot::kAnklePitch), model.leg(Side::kLeft, robot::kAnkleRoll)}));
+          model.leg(Side::kLeft, robot::kFootMotorA), model.leg(Side::kLeft, robot::kFootMotorB)}));
   catalog.constraints.push_back(std::make_unique<JointLimitConstraint>(model, dt_s));
   // A rod from the thigh to the foot of the free leg, as a closed chain would have it.
   BodyPoint thigh{m.jnt_bodyid[model.leg(Side::kRight, robot::kHipPitch).joint_id],
                   Eigen::Vector3d(0.06, 0.02, -0.10)};
-  BodyPoint foot{m.jnt_bodyid[model.leg(Side::kRight, robot::kAnklePitch).joint_id],
+  BodyPoint foot{m.jnt_bodyid[model.leg(Side::kRight, robot::kFootMotorA).joint_id],
                  Eigen::Vector3d(0.06, 0.0, 0.35)};
   catalog.constraints.push_back(std::make_unique<PointCoincidenceConstraint>(model, thigh, foot));
   return catalog;

@@ -1,4 +1,5 @@
 #include "render/viewer.h"
+#include "sim/world.h"
 
 #include <GLFW/glfw3.h>
 
@@ -42,8 +43,7 @@ std::string Format(const char* format, double a, double b = 0.0) {
 
 // The renderer's own copy of the model: the geometry of the simulated world.
 robot::RobotModel LoadRenderModel(const sim::WalkConfig& scenario) {
-  return robot::RobotModel::Load(scenario.sim.model.empty() ? robot::RobotModel::DefaultScenePath()
-                                                            : scenario.sim.model);
+  return robot::RobotModel::Load(sim::ScenePath(scenario), scenario.robot);
 }
 
 // The session's scenario: the world of the configuration, the first command, no end; the keys

@@ -29,6 +29,55 @@ void Kinematics::Update(const Eigen::Ref<const Eigen::VectorXd>& qpos,
   qvel_ = qvel;
   Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = qpos;
   Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = qvel;
+  ComputeFromData();
+}
+
+void Kinematics::UpdatePlacingRods(const Eigen::Ref<const Eigen::VectorXd>& qpos,
+                                   const Eigen::Ref<const Eigen::VectorXd>& qvel) {
+  if (model_->rods().empty()) {
+    Update(qpos, qvel);
+    return;
+  }
+  const mjModel& m = model_->mj();
+  mjData& d = data_.mj();
+  Eigen::Map<Eigen::VectorXd>(d.qpos, m.nq) = qpos;
+  Eigen::Map<Eigen::VectorXd>(d.qvel, m.nv) = qvel;
+  for (const Rod& rod : model_->rods()) {
+    d.qpos[rod.qpos_address] = 1.0;
+    for (int k = 1; k < 4; ++k) d.qpos[rod.qpos_address + k] = 0.0;
+    for (int k = 0; k < 3; ++k) d.qvel[rod.dof_address + k] = 0.0;
+  }
+  // With every ball at identity, a rod's frame is its rest frame on its parent; the parents and
+  // the closures' other bodies do not depend on the rods.
+  mj_kinematics(&m, &d);
+  using RowMatrix3 = Eigen::Matrix<double, 3, 3, Eigen::RowMajor>;
+  for (const Rod& rod : model_->rods()) {
+    const LoopClosure& closure = model_->closures()[rod.closure];
+    const Eigen::Map<const RowMatrix3> R_W_body1(d.xmat + 9 * closure.body1);
+    const Eigen::Vector3d anchor1_W =
+        Eigen::Map<const Eigen::Vector3d>(d.xpos + 3 * closure.body1) +
+        R_W_body1 * Eigen::Map<const Eigen::Vector3d>(closure.anchor1_B);
+    const int joint = m.body_jntadr[rod.body_id];
+    const Eigen::Map<const RowMatrix3> R_W_rest(d.xmat + 9 * rod.body_id);
+    const Eigen::Vector3d target_rest =
+        R_W_rest.transpose() *
+        (anchor1_W - Eigen::Map<const Eigen::Vector3d>(d.xanchor + 3 * joint));
+    const Eigen::Vector3d rest = Eigen::Map<const Eigen::Vector3d>(closure.anchor2_B) -
+                                 Eigen::Map<const Eigen::Vector3d>(m.jnt_pos + 3 * joint);
+    const Eigen::Quaterniond ball = Eigen::Quaterniond::FromTwoVectors(rest, target_rest);
+    d.qpos[rod.qpos_address + 0] = ball.w();
+    d.qpos[rod.qpos_address + 1] = ball.x();
+    d.qpos[rod.qpos_address + 2] = ball.y();
+    d.qpos[rod.qpos_address + 3] = ball.z();
+  }
+  qpos_ = Eigen::Map<const Eigen::VectorXd>(d.qpos, m.nq);
+  qvel_ = Eigen::Map<const Eigen::VectorXd>(d.qvel, m.nv);
+  ComputeFromData();
+}
+
+void Kinematics::ComputeFromData() {
+  const mjModel& m = model_->mj();
+  mjData& d = data_.mj();
   com_jacobian_valid_ = false;
   std::fill(site_jacobian_valid_.begin(), site_jacobian_valid_.end(), 0);
   mj_kinematics(&m, &d);

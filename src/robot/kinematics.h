@@ -32,6 +32,13 @@ class Kinematics {
   // Position and velocity kinematics, CoM and subtree momenta for the given state.
   void Update(const Eigen::Ref<const Eigen::VectorXd>& qpos,
               const Eigen::Ref<const Eigen::VectorXd>& qvel);
+  // The same for a state whose rods (RobotModel::rods(), Digit v3's achilles and toe rods) are
+  // not measured: each rod's ball joint is first set so that the rod points at its closure's
+  // anchor (the smallest rotation from its rest direction; a rod's spin about its own axis moves
+  // nothing), and its rate set to zero (the rods weigh 0.09-0.18 kg). qpos() then holds the rods
+  // as placed. Without rods it is Update().
+  void UpdatePlacingRods(const Eigen::Ref<const Eigen::VectorXd>& qpos,
+                         const Eigen::Ref<const Eigen::VectorXd>& qvel);
 
   Eigen::Vector3d com_position_W() const;
   Eigen::Vector3d com_velocity_W() const;
@@ -65,6 +72,9 @@ class Kinematics {
   const Eigen::VectorXd& qvel() const { return qvel_; }
 
  private:
+  // Update()'s work on the state already in data_.
+  void ComputeFromData();
+
   const RobotModel* model_;
   RobotData data_;
   Eigen::VectorXd qpos_;

@@ -8,6 +8,7 @@
 #include <array>
 #include <memory>
 #include <string>
+#include <vector>
 
 namespace lipwalk::robot {
 
@@ -15,16 +16,50 @@ enum class Side : int { kLeft = 0, kRight = 1 };
 inline Side Other(Side side) { return side == Side::kLeft ? Side::kRight : Side::kLeft; }
 inline const char* SideName(Side side) { return side == Side::kLeft ? "left" : "right"; }
 
-// Leg joints in kinematic order, hip to foot.
-enum LegJoint : int { kHipRoll = 0, kHipYaw, kHipPitch, kKnee, kAnklePitch, kAnkleRoll };
+// The robots lipwalk knows. digit_like: an open-chain stand-in (models/scene.xml), ankles driven
+// directly. digit_v3: Agility's Digit v3 (models/scene_digit_v3.xml), closed chains (achilles and
+// toe rods), shin and heel springs, the foot driven by two toe motors through rods.
+enum class RobotKind : int { kDigitLike = 0, kDigitV3 };
+inline constexpr std::array<const char*, 2> kRobotKindNames = {"digit_like", "digit_v3"};
+inline const char* RobotKindName(RobotKind kind) { return kRobotKindNames[static_cast<int>(kind)]; }
+
+// Leg motors in kinematic order, hip to foot. The last two drive the foot: digit_like's ankle
+// pitch and roll joints; Digit v3's toe A and toe B motors (which pitch and roll the foot
+// through the two toe rods, both moving for either).
+enum LegJoint : int { kHipRoll = 0, kHipYaw, kHipPitch, kKnee, kFootMotorA, kFootMotorB };
 inline constexpr int kLegJointCount = 6;
+// Log-column and role names, the same for every robot (foot_a / foot_b: the two foot motors).
 inline constexpr std::array<const char*, kLegJointCount> kLegJointNames = {
-    "hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
+    "hip_roll", "hip_yaw", "hip_pitch", "knee", "foot_a", "foot_b"};
 
 enum ArmJoint : int { kShoulderRoll = 0, kShoulderPitch, kShoulderYaw, kElbow };
 inline constexpr int kArmJointCount = 4;
 inline constexpr std::array<const char*, kArmJointCount> kArmJointNames = {
     "shoulder_roll", "shoulder_pitch", "shoulder_yaw", "elbow"};
+
+// Digit v3's measured passive joints per leg, in the low-level API's order (left leg 0-4, right
+// leg 5-9): what the encoders give besides the motors. digit_like has none.
+enum PassiveJoint : int { kShin = 0, kTarsus, kToePitch, kToeRoll, kHeelSpring };
+inline constexpr int kPassiveJointsPerLeg = 5;
+inline constexpr int kMaxPassiveJoints = 2 * kPassiveJointsPerLeg;
+
+// A `connect` loop closure: body1's anchor and body2's anchor (each in its body's frame) coincide.
+struct LoopClosure {
+  int equality_id = -1;
+  int body1 = -1;
+  int body2 = -1;
+  double anchor1_B[3] = {0, 0, 0};
+  double anchor2_B[3] = {0, 0, 0};
+};
+
+// A rod hanging on a ball joint whose far end closes a loop (body2 of a closure). Its ball angles
+// are not measured on Digit: they follow from the closure (robot::PlaceRods).
+struct Rod {
+  int body_id = -1;
+  int qpos_address = -1;  // the ball's quaternion (4)
+  int dof_address = -1;   // the ball's angular velocity (3)
+  int closure = -1;       // index into RobotModel::closures()
+};
 
 // Where one hinge joint lives in qpos, qvel and ctrl, and its limits.
 struct JointIndex {
@@ -35,7 +70,9 @@ struct JointIndex {
   double position_min_rad = 0.0;
   double position_max_rad = 0.0;
   double velocity_limit_radps = 0.0;
-  double torque_limit_Nm = 0.0;
+  double torque_limit_Nm = 0.0;       // joint side: the actuator's control range times its gear
+  double gear = 1.0;                  // joint torque = gear * actuator control (1 on digit_like)
+  double stiffness_Nm_per_rad = 0.0;  // a spring (Digit v3's shin and heel springs)
 };
 
 struct MjModelDeleter {
@@ -49,11 +86,14 @@ using MjDataPtr = std::unique_ptr<mjData, MjDataDeleter>;
 
 class RobotModel {
  public:
-  // Loads an MJCF file (the scene, which includes the robot). Throws lipwalk::InputError naming
-  // the file and MuJoCo's message if it cannot be loaded or lacks a joint, site or key we need.
+  // Loads an MJCF file (the scene, which includes the robot); the robot kind is told by its joint
+  // names (digit_v3's are the public model's, "left-leg/hip-roll"). Throws lipwalk::InputError
+  // naming the file and MuJoCo's message if it cannot be loaded or lacks a joint, site or key we
+  // need, or if `expected` is given and the file holds the other robot.
   static RobotModel Load(const std::string& path);
-  // The scene shipped with lipwalk (models/scene.xml in the source tree).
-  static std::string DefaultScenePath();
+  static RobotModel Load(const std::string& path, RobotKind expected);
+  // The scene shipped with lipwalk for a robot (models/scene.xml, models/scene_digit_v3.xml).
+  static std::string DefaultScenePath(RobotKind kind = RobotKind::kDigitLike);
 
   const mjModel& mj() const { return *model_; }
   mjModel& mutable_mj() { return *model_; }  // only for experiments that edit the world
@@ -61,6 +101,7 @@ class RobotModel {
   int nv() const { return model_->nv; }
   int nu() const { return model_->nu; }
 
+  RobotKind kind() const { return kind_; }
   const JointIndex& leg(Side side, LegJoint joint) const {
     return legs_[static_cast<int>(side)][joint];
   }
@@ -79,10 +120,28 @@ class RobotModel {
   // Every actuated hinge joint, in actuator order (for PD loops over all joints).
   const JointIndex& actuated(int actuator_id) const { return actuated_[actuator_id]; }
 
+  // Measured passive joints (Measurement::passive_*), index 5 * side + PassiveJoint; 0 on
+  // digit_like.
+  int passive_joint_count() const { return passive_count_; }
+  const JointIndex& passive(int index) const { return passive_[index]; }
+  const JointIndex& passive(Side side, PassiveJoint joint) const {
+    return passive_[kPassiveJointsPerLeg * static_cast<int>(side) + joint];
+  }
+  // The springs among them (shin, heel spring): no motor drives them, the IK holds them still.
+  const std::vector<JointIndex>& springs() const { return springs_; }
+  const std::vector<LoopClosure>& closures() const { return closures_; }
+  const std::vector<Rod>& rods() const { return rods_; }
+
  private:
   RobotModel() = default;
   MjModelPtr model_;
   std::string path_;
+  RobotKind kind_ = RobotKind::kDigitLike;
+  std::array<JointIndex, kMaxPassiveJoints> passive_{};
+  int passive_count_ = 0;
+  std::vector<JointIndex> springs_;
+  std::vector<LoopClosure> closures_;
+  std::vector<Rod> rods_;
   std::array<std::array<JointIndex, kLegJointCount>, 2> legs_{};
   std::array<std::array<JointIndex, kArmJointCount>, 2> arms_{};
   std::array<JointIndex, 32> actuated_{};

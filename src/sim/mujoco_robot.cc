@@ -28,6 +28,9 @@ MujocoRobot::MujocoRobot(const robot::RobotModel& model, double control_dt_s)
                      " s (control_dt_s)");
   }
   data_.ResetToStand(model);
+  for (int a = 0; a < control::kActuatorCount; ++a) {
+    inverse_gear_(a) = 1.0 / model.actuated(a).gear;
+  }
 }
 
 const control::Measurement& MujocoRobot::Read() {
@@ -47,6 +50,11 @@ void MujocoRobot::Measure() {
     const robot::JointIndex& joint = model_->actuated(a);
     out.joint_position_rad(a) = d.qpos[joint.qpos_address];
     out.joint_velocity_radps(a) = d.qvel[joint.dof_address];
+  }
+  for (int p = 0; p < model_->passive_joint_count(); ++p) {
+    const robot::JointIndex& joint = model_->passive(p);
+    out.passive_position_rad(p) = d.qpos[joint.qpos_address];
+    out.passive_velocity_radps(p) = d.qvel[joint.dof_address];
   }
   // The state estimator's place: the simulator's base state (see README).
   out.base_position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
@@ -102,13 +110,14 @@ void MujocoRobot::SetActuationDelay(int ticks) {
 
 void MujocoRobot::Write(const control::TorqueCommand& command) {
   Eigen::Map<Eigen::VectorXd> ctrl(data_.mj().ctrl, model_->nu());
+  // The command is joint-side torque; the motors' controls are motor-side (over the gear).
   if (delay_ticks_ == 0) {
-    ctrl = command.torque_Nm;
+    ctrl = command.torque_Nm.cwiseProduct(inverse_gear_);
   } else {
     // The slot written now is read delay_ticks_ writes later (the oldest slot of the ring).
     delay_line_[delay_head_] = command.torque_Nm;
     delay_head_ = (delay_head_ + 1) % delay_line_.size();
-    ctrl = delay_line_[delay_head_];
+    ctrl = delay_line_[delay_head_].cwiseProduct(inverse_gear_);
   }
   const Clock::time_point start = Clock::now();
   const mjModel& m = model_->mj();

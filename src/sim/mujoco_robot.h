@@ -67,6 +67,7 @@ class MujocoRobot final : public WalkBackend, public PushTarget {
   std::normal_distribution<double> normal_{0.0, 1.0};
   int delay_ticks_ = 0;
   std::vector<control::JointVector> delay_line_;  // ring buffer of delay_ticks_ + 1 commands
+  control::JointVector inverse_gear_ = control::JointVector::Ones();  // 1 / gear per actuator
   std::size_t delay_head_ = 0;
   double physics_s_ = 0.0;
 };

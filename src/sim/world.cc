@@ -139,11 +139,16 @@ void ApplyWorld(const WalkConfig& config, robot::RobotModel* world) {
   FillTerrain(config, terrain_geom, world);
 }
 
+std::string ScenePath(const WalkConfig& config) {
+  return config.sim.model.empty() ? robot::RobotModel::DefaultScenePath(config.robot)
+                                  : config.sim.model;
+}
+
 WalkModels LoadWalkModels(const WalkConfig& config) {
-  const std::string path =
-      config.sim.model.empty() ? robot::RobotModel::DefaultScenePath() : config.sim.model;
+  const std::string path = ScenePath(config);
   std::unique_lock<std::mutex> load_lock(ModelLoadMutex());
-  WalkModels models{robot::RobotModel::Load(path), robot::RobotModel::Load(path)};
+  WalkModels models{robot::RobotModel::Load(path, config.robot),
+                    robot::RobotModel::Load(path, config.robot)};
   load_lock.unlock();
   ApplyWorld(config, &models.world);
   return models;

@@ -3,6 +3,8 @@
 // scene file, then the world (only) given the configuration's world section (friction, payload,
 // terrain).
 
+#include <string>
+
 #include "robot/robot_model.h"
 #include "sim/scenario.h"
 
@@ -19,6 +21,9 @@ struct WalkModels {
   robot::RobotModel world;       // ApplyWorld applied
   robot::RobotModel controller;  // the scene as loaded
 };
+
+// The scene a configuration walks: config.sim.model, or the shipped scene of config.robot.
+std::string ScenePath(const WalkConfig& config);
 
 // Loads both from config.sim.model (empty: the shipped scene), one load at a time across
 // threads, and applies the world.

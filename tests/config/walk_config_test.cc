@@ -346,7 +346,8 @@ const BadInput kBadInputs[] = {
     {"UnknownTopLevelKey",
      "sim: {}\ngati:\n  step_time_s: 0.3\n",
      {"bad.yaml:2:1: ", "gati: unknown key", "did you mean gait?",
-      "the top-level keys are: sim, command, disturbances, world, control_period_s, envelope, "
+      "the top-level keys are: robot, sim, command, disturbances, world, control_period_s, "
+      "envelope, "
       "gait, footstep, regulator, ik, pd"}},
     {"UnknownKeyFarFromAny",
      "sim: {speed_of_light: 3}\n",
@@ -415,7 +416,7 @@ const BadInput kBadInputs[] = {
      {"bad.yaml:1:7: ", "gait: expected a mapping with the keys step_time_s", "got \"3\""}},
     {"TopLevelNotAMapping",
      "- a\n- b\n",
-     {"bad.yaml:1:1: ", "expected a mapping with the keys sim, command", "got a list"}},
+     {"bad.yaml:1:1: ", "expected a mapping with the keys robot, sim, command", "got a list"}},
     {"KeyNotAName", "? [a, b]\n: 1\n", {"a key must be a plain name, got a list"}},
     {"KeyWithNewline", "\"a\\nb\": 1\n", {"a\\x0ab: unknown key"}},
     {"TwoDocuments",

@@ -37,14 +37,14 @@ TEST(JointOutputTest, TheStanceAnkleGetsExactlyZeroTorqueWhileStepping) {
   for (Side stance : {Side::kLeft, Side::kRight}) {
     const TorqueCommand& torque =
         f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, true, stance, 1.0);
-    EXPECT_EQ(torque.torque_Nm(f.Leg(stance, robot::kAnklePitch)), 0.0);
-    EXPECT_EQ(torque.torque_Nm(f.Leg(stance, robot::kAnkleRoll)), 0.0);
-    EXPECT_NE(torque.torque_Nm(f.Leg(robot::Other(stance), robot::kAnklePitch)), 0.0);
+    EXPECT_EQ(torque.torque_Nm(f.Leg(stance, robot::kFootMotorA)), 0.0);
+    EXPECT_EQ(torque.torque_Nm(f.Leg(stance, robot::kFootMotorB)), 0.0);
+    EXPECT_NE(torque.torque_Nm(f.Leg(robot::Other(stance), robot::kFootMotorA)), 0.0);
   }
   // Standing: both ankles are actuated.
   const TorqueCommand& torque =
       f.output.Torques(f.qvel_desired, f.q, f.qdot, f.feedforward, false, Side::kLeft, 1.0);
-  EXPECT_NE(torque.torque_Nm(f.Leg(Side::kLeft, robot::kAnklePitch)), 0.0);
+  EXPECT_NE(torque.torque_Nm(f.Leg(Side::kLeft, robot::kFootMotorA)), 0.0);
 }
 
 TEST(JointOutputTest, TheNewStanceLegsKdRampsInAfterTouchdown) {
@@ -76,7 +76,7 @@ TEST(JointOutputTest, FeedForwardActsOnTheSwingLegOnly) {
   for (int j = 0; j < robot::kLegJointCount; ++j) {
     const auto joint = static_cast<robot::LegJoint>(j);
     EXPECT_NEAR(torque.torque_Nm(f.Leg(Side::kRight, joint)), 0.7, 1e-12) << j;
-    if (j < robot::kAnklePitch) EXPECT_EQ(torque.torque_Nm(f.Leg(Side::kLeft, joint)), 0.0) << j;
+    if (j < robot::kFootMotorA) EXPECT_EQ(torque.torque_Nm(f.Leg(Side::kLeft, joint)), 0.0) << j;
   }
 }
 
@@ -116,7 +116,7 @@ TEST(JointOutputTest, TheReferenceIntegratesTheIkVelocityWithinItsBounds) {
 
 TEST(JointOutputTest, WhileSteppingTheStanceAnkleReferenceFollowsTheMeasurement) {
   Fixture f;
-  const int ankle = f.Leg(Side::kLeft, robot::kAnklePitch);
+  const int ankle = f.Leg(Side::kLeft, robot::kFootMotorA);
   f.qvel_desired(f.Dof(ankle)) = 1.0;
   JointVector moved = f.q;
   moved(ankle) += 0.05;

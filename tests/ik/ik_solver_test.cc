@@ -164,8 +164,8 @@ struct DirectWalkingIk {
         posture(Model(), s.posture.weight, s.posture.gain_per_s),
         stance_contact(Model(), Model().sole_site(Side::kLeft)),
         swing_contact(Model(), Model().sole_site(Side::kRight)),
-        passive_ankle({Model().leg(Side::kLeft, robot::kAnklePitch),
-                       Model().leg(Side::kLeft, robot::kAnkleRoll)}),
+        passive_ankle({Model().leg(Side::kLeft, robot::kFootMotorA),
+                       Model().leg(Side::kLeft, robot::kFootMotorB)}),
         limits(Model(), s.dt_s) {
     qp::QpOptions options;
     options.max_iterations = s.max_qp_iterations;
@@ -211,8 +211,8 @@ struct DirectWalkingIk {
     swing_position.set_target(t.swing_position_W, t.swing_velocity_W);
     swing_orientation.set_site(Model().sole_site(swing));
     swing_orientation.set_target(t.swing_orientation_W, Eigen::Vector3d::Zero());
-    passive_ankle.set_joint(0, Model().leg(t.stance, robot::kAnklePitch));
-    passive_ankle.set_joint(1, Model().leg(t.stance, robot::kAnkleRoll));
+    passive_ankle.set_joint(0, Model().leg(t.stance, robot::kFootMotorA));
+    passive_ankle.set_joint(1, Model().leg(t.stance, robot::kFootMotorB));
     return *single_support;
   }
 

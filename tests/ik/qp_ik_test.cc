@@ -258,7 +258,7 @@ IkTargets ReachableSingleSupportTargets(Side stance) {
   add(stance, robot::kHipRoll, 0.25 * toward_stance);
   add(swing, robot::kHipPitch, 0.45);
   add(swing, robot::kKnee, 0.30);
-  add(swing, robot::kAnklePitch, -0.20);
+  add(swing, robot::kFootMotorA, -0.20);
   add(swing, robot::kHipYaw, 0.05);
   PlaceBaseUnderSole(q, model.sole_site(stance), stance_sole);
   kinematics.Update(q, Eigen::VectorXd::Zero(model.nv()));
@@ -350,8 +350,8 @@ TEST_P(SingleSupportTest, UnreachableSwingTargetDegradesGracefullyWithinLimits) 
 TEST_P(SingleSupportTest, PassiveStanceAnkleKeepsItsMeasuredVelocity) {
   const RobotModel& model = Model();
   const Side stance = GetParam();
-  const int pitch = model.leg(stance, robot::kAnklePitch).dof_address;
-  const int roll = model.leg(stance, robot::kAnkleRoll).dof_address;
+  const int pitch = model.leg(stance, robot::kFootMotorA).dof_address;
+  const int roll = model.leg(stance, robot::kFootMotorB).dof_address;
   Kinematics kinematics(model);
   QpInverseKinematics ik(model, Settings());
   const IkTargets targets = LiteralTargets(stance, false);

@@ -1,6 +1,6 @@
 // models/digit_v3.xml against the facts sheet (/work/shared/notes/digit-v3-model-facts.md) and
-// the stand keyframe's properties. Loaded with the plain MuJoCo API: RobotModel assumes
-// digit_like's joint names.
+// the stand keyframe's properties (mostly with the plain MuJoCo API), and what RobotModel and
+// Kinematics make of it.
 
 #include <gtest/gtest.h>
 #include <unistd.h>
@@ -17,6 +17,7 @@
 #include "common/data_dir.h"
 #include "common/error.h"
 #include "robot/digit_v3.h"
+#include "robot/kinematics.h"
 #include "robot/loop_closure.h"
 #include "robot/robot_model.h"
 
@@ -100,9 +101,32 @@ TEST_F(DigitV3, SizesMatchThePublicModel) {
   EXPECT_DOUBLE_EQ(m_->opt.timestep, 0.0005);
 }
 
-TEST_F(DigitV3, RobotModelOfDigitLikeRejectsItWithAClearError) {
-  // RobotModel is digit_like's interface; it must say what is missing rather than misread.
-  EXPECT_THROW(RobotModel::Load(ScenePath()), InputError);
+TEST_F(DigitV3, RobotModelFindsTheMotorsPassiveJointsSpringsAndClosures) {
+  const RobotModel model = RobotModel::Load(ScenePath());
+  EXPECT_EQ(model.kind(), RobotKind::kDigitV3);
+  EXPECT_THROW(RobotModel::Load(ScenePath(), RobotKind::kDigitLike), InputError);
+  // The low-level API's motor order is the model's actuator order (llapi facts, section 4).
+  EXPECT_EQ(model.leg(Side::kLeft, kHipRoll).actuator_id, 0);
+  EXPECT_EQ(model.leg(Side::kLeft, kFootMotorB).actuator_id, 5);
+  EXPECT_EQ(model.leg(Side::kRight, kHipRoll).actuator_id, 6);
+  EXPECT_EQ(model.arm(Side::kLeft, kShoulderRoll).actuator_id, 12);
+  EXPECT_EQ(model.arm(Side::kRight, kElbow).actuator_id, 19);
+  // Joint-side torque limit = gear x motor-side control range.
+  const JointIndex& knee = model.leg(Side::kLeft, kKnee);
+  EXPECT_DOUBLE_EQ(knee.gear, 16.0);
+  EXPECT_NEAR(knee.torque_limit_Nm, 16.0 * 14.457309387714753, 1e-9);
+  ASSERT_EQ(model.passive_joint_count(), 10);
+  const char* const passive_names[10] = {
+      "left-leg/shin",        "left-leg/tarsus",      "left-leg/toe-pitch", "left-leg/toe-roll",
+      "left-leg/heel-spring", "right-leg/shin",       "right-leg/tarsus",   "right-leg/toe-pitch",
+      "right-leg/toe-roll",   "right-leg/heel-spring"};
+  for (int p = 0; p < 10; ++p) {
+    EXPECT_STREQ(mj_id2name(&model.mj(), mjOBJ_JOINT, model.passive(p).joint_id), passive_names[p]);
+  }
+  ASSERT_EQ(model.springs().size(), 4u);  // shin and heel spring per leg
+  for (const JointIndex& spring : model.springs()) EXPECT_GT(spring.stiffness_Nm_per_rad, 4000.0);
+  EXPECT_EQ(model.closures().size(), 6u);
+  EXPECT_EQ(model.rods().size(), 6u);
 }
 
 TEST_F(DigitV3, TotalMassMatchesTheSheet) {
@@ -175,8 +199,7 @@ TEST_F(DigitV3, EveryClosureIsAConnectWithTheSheetsRodLength) {
       EXPECT_EQ(m_->eq_type[eq], mjEQ_CONNECT);
       EXPECT_EQ(m_->eq_obj2id[eq], Body(name));
       const mjtNum* p2 = m_->eq_data + mjNEQDATA * eq + 3;
-      EXPECT_NEAR(std::sqrt(p2[0] * p2[0] + p2[1] * p2[1] + p2[2] * p2[2]), length_m, 2e-6)
-          << name;
+      EXPECT_NEAR(std::sqrt(p2[0] * p2[0] + p2[1] * p2[1] + p2[2] * p2[2]), length_m, 2e-6) << name;
     }
 }
 
@@ -204,8 +227,8 @@ TEST_F(DigitV3, StandKeyframeClosesEveryLoopAndStandsOnTheFloor) {
     const bool toe = name.find("toe-") != std::string::npos;
     EXPECT_NEAR(d_->qpos[adr], nominal[adr], toe ? 0.05 : 1e-8) << name;
   }
-  for (const char* spring : {"left-leg/shin", "left-leg/heel-spring", "right-leg/shin",
-                             "right-leg/heel-spring"}) {
+  for (const char* spring :
+       {"left-leg/shin", "left-leg/heel-spring", "right-leg/shin", "right-leg/heel-spring"}) {
     const int adr = m_->jnt_qposadr[Joint(spring)];
     EXPECT_NEAR(d_->qpos[adr], nominal[adr], 1e-8) << spring;
   }
@@ -271,11 +294,11 @@ TEST_F(DigitV3, PdHoldOfTheStandSettlesForOneSecond) {
   std::vector<double> kp, kd;
   DigitV3HoldGains(m_, &kp, &kd);
   const HoldReport hold = SimulatePdHold(m_, d_, kp, kd, 1.0, DigitV3FootGeoms(m_));
-  std::printf("PD hold 1 s: base drop %.4f m, closures max %.3f mm final %.3f mm, foot slip %.2f mm,"
-              " peak torque %.0f %% of limit\n",
-              hold.base_drop_m, 1e3 * hold.max_closure_residual_m,
-              1e3 * hold.final_closure_residual_m, 1e3 * hold.max_foot_slip_m,
-              100 * hold.max_torque_fraction);
+  std::printf(
+      "PD hold 1 s: base drop %.4f m, closures max %.3f mm final %.3f mm, foot slip %.2f mm,"
+      " peak torque %.0f %% of limit\n",
+      hold.base_drop_m, 1e3 * hold.max_closure_residual_m, 1e3 * hold.final_closure_residual_m,
+      1e3 * hold.max_foot_slip_m, 100 * hold.max_torque_fraction);
   EXPECT_FALSE(hold.fell);
   // The springs take the load (the public model settles 27 mm lower); rows are soft (~0.2 mm).
   EXPECT_LT(hold.base_drop_m, 0.05);
@@ -290,8 +313,8 @@ TEST_F(DigitV3, StepTimeIsMeasured) {
   for (int i = 0; i < 2000; ++i) {
     const auto t0 = std::chrono::steady_clock::now();
     mj_step(m_, d_);
-    us.push_back(std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0)
-                     .count());
+    us.push_back(
+        std::chrono::duration<double, std::micro>(std::chrono::steady_clock::now() - t0).count());
   }
   std::nth_element(us.begin(), us.begin() + 1000, us.end());
   const double median_us = us[1000];
@@ -302,8 +325,8 @@ TEST_F(DigitV3, StepTimeIsMeasured) {
 }
 
 TEST(DigitV3Keyframe, WriteNeedsTheMarkersAndRoundTrips) {
-  const std::filesystem::path dir = std::filesystem::temp_directory_path() /
-                                    ("lipwalk_digit_v3_" + std::to_string(::getpid()));
+  const std::filesystem::path dir =
+      std::filesystem::temp_directory_path() / ("lipwalk_digit_v3_" + std::to_string(::getpid()));
   std::filesystem::create_directories(dir);
   const std::string path = (dir / "scene.xml").string();
   std::ofstream(path) << "<a>\n  <!-- stand:begin -->\n  <!-- stand:end -->\n</a>\n";
@@ -317,6 +340,65 @@ TEST(DigitV3Keyframe, WriteNeedsTheMarkersAndRoundTrips) {
   std::ofstream(path) << "<a/>\n";
   EXPECT_THROW(WriteStandKeyframe(path, {0.0}), InputError);
   std::filesystem::remove_all(dir);
+}
+
+TEST_F(DigitV3, RodsPlacedFromTheClosuresCloseEveryLoop) {
+  // Loop-consistent poses away from the stand (knees and toe motors moved, closures solved over
+  // the passive dofs), then the rods forgotten (identity balls, as an unmeasured robot has them):
+  // placing them must close every loop again.
+  const RobotModel model = RobotModel::Load(ScenePath());
+  Kinematics kinematics(model);
+  RobotData data(model);
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> offset(-0.15, 0.15);
+  std::vector<int> dofs = PassiveDofs(&model.mj());
+  // The springs stay at their value: the solve moves tarsus, toe pitch/roll and the rods.
+  dofs.erase(std::remove_if(dofs.begin(), dofs.end(),
+                            [&](int v) {
+                              for (const JointIndex& s : model.springs())
+                                if (s.dof_address == v) return true;
+                              return false;
+                            }),
+             dofs.end());
+  for (int trial = 0; trial < 5; ++trial) {
+    data.ResetToStand(model);
+    mjData& d = data.mj();
+    for (Side side : {Side::kLeft, Side::kRight}) {
+      for (LegJoint j : {kKnee, kFootMotorA, kFootMotorB}) {
+        d.qpos[model.leg(side, j).qpos_address] += offset(rng);
+      }
+    }
+    const ClosureSolveResult solve = SolveConnectClosures(&model.mj(), &d, dofs);
+    ASSERT_TRUE(solve.converged) << "trial " << trial;
+    Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(d.qpos, model.nq());
+    const Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.nv());
+    for (const Rod& rod : model.rods()) {
+      qpos.segment<4>(rod.qpos_address) << 1, 0, 0, 0;
+    }
+    kinematics.Update(qpos, qvel);
+    RobotData check(model);
+    Eigen::Map<Eigen::VectorXd>(check.mj().qpos, model.nq()) = qpos;
+    EXPECT_GT(MaxConnectResidual_m(&model.mj(), &check.mj()), 0.01) << "trial " << trial;
+    kinematics.UpdatePlacingRods(qpos, qvel);
+    Eigen::Map<Eigen::VectorXd>(check.mj().qpos, model.nq()) = kinematics.qpos();
+    EXPECT_LT(MaxConnectResidual_m(&model.mj(), &check.mj()), 1e-9) << "trial " << trial;
+    // The whole-body CoM is that of the solved pose to within the rods' spin: a rod's CoM off its
+    // axis (the sheet's toe rods: 0.4-0.7 mm at the far end) moves by at most twice its distance.
+    Eigen::Map<Eigen::VectorXd>(check.mj().qpos, model.nq()) =
+        Eigen::Map<const Eigen::VectorXd>(d.qpos, model.nq());
+    mj_forward(&model.mj(), &check.mj());
+    const Eigen::Vector3d com_solved(check.mj().subtree_com[3], check.mj().subtree_com[4],
+                                     check.mj().subtree_com[5]);
+    double spin_bound_m = 1e-12;
+    for (const Rod& rod : model.rods()) {
+      const LoopClosure& c = model.closures()[rod.closure];
+      const Eigen::Vector3d axis = Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2]);
+      const Eigen::Vector3d com(model.mj().body_ipos + 3 * rod.body_id);
+      const double off_axis_m = (com - com.dot(axis.normalized()) * axis.normalized()).norm();
+      spin_bound_m += 2.0 * off_axis_m * model.mj().body_mass[rod.body_id] / model.total_mass_kg();
+    }
+    EXPECT_LT((kinematics.com_position_W() - com_solved).norm(), spin_bound_m) << "trial " << trial;
+  }
 }
 
 }  // namespace

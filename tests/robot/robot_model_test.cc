@@ -121,7 +121,9 @@ TEST(RobotModelTest, LegJointLimitsAndArmatureMatchTheFactsSheet) {
     for (int j = 0; j < kLegJointCount; ++j) {
       const JointIndex& joint = model.leg(side, static_cast<LegJoint>(j));
       const LegJointFacts& facts = kLegFacts[j];
-      const std::string label = std::string(SideName(side)) + "_" + kLegJointNames[j];
+      static const char* const kDigitLikeNames[kLegJointCount] = {
+          "hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
+      const std::string label = std::string(SideName(side)) + "_" + kDigitLikeNames[j];
       EXPECT_EQ(Name(m, mjOBJ_JOINT, joint.joint_id), label);
       EXPECT_GE(joint.torque_limit_Nm, facts.torque_min_Nm) << label;
       EXPECT_LE(joint.torque_limit_Nm, facts.torque_max_Nm) << label;
