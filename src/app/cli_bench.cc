@@ -38,9 +38,10 @@ struct RecordedTick {
   Eigen::VectorXd qvel;
 };
 
-nlohmann::json BenchIk(int repetitions) {
-  const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
-  const control::WalkingSettings settings = config::DemoConfig();
+nlohmann::json BenchIk(int repetitions, robot::RobotKind kind) {
+  const robot::RobotModel model =
+      robot::RobotModel::Load(robot::RobotModel::DefaultScenePath(kind), kind);
+  const control::WalkingSettings settings = config::RobotDefaults(kind);
   robot::Kinematics kinematics(model);
   ik::QpInverseKinematics ik(model, settings.ik);
   std::mt19937_64 rng(1);
@@ -53,7 +54,7 @@ nlohmann::json BenchIk(int repetitions) {
   std::vector<double> qp_us;
   tick_us.reserve(repetitions);
   qp_us.reserve(repetitions);
-  qp::DenseQpSolver resolver(model.nv() - 6, 2, 0);  // the IK's QP: joints only (base eliminated)
+  std::unique_ptr<qp::DenseQpSolver> resolver;  // sized on the first problem (base eliminated)
   for (int i = 0; i < repetitions; ++i) {
     Eigen::VectorXd qpos = stand;
     Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.nv());
@@ -65,7 +66,7 @@ nlohmann::json BenchIk(int repetitions) {
     ik::IkTargets targets;
     targets.stance = i % 2 == 0 ? robot::Side::kLeft : robot::Side::kRight;
     const Clock::time_point start = Clock::now();
-    kinematics.Update(qpos, qvel);
+    kinematics.UpdatePlacingRods(qpos, qvel);
     targets.com_position_W = kinematics.com_position_W() + Eigen::Vector3d(0.0, 0.0, -0.01);
     targets.swing_position_W =
         kinematics.site_pose(model.sole_site(robot::Other(targets.stance))).position_W +
@@ -78,7 +79,13 @@ nlohmann::json BenchIk(int repetitions) {
     tick_us.push_back(std::chrono::duration<double, std::micro>(end - start).count());
     // The QP alone, cold, on the problem just built: its share of the tick.
     const Clock::time_point qp_start = Clock::now();
-    resolver.Solve(ik.last_problem(false), qp::QpStart::kCold);
+    const qp::DenseQpProblem& problem = ik.last_problem(false);
+    if (!resolver) {
+      resolver =
+          std::make_unique<qp::DenseQpSolver>(problem.num_variables(), problem.num_equalities(),
+                                              static_cast<int>(problem.ineq_matrix.rows()));
+    }
+    resolver->Solve(problem, qp::QpStart::kCold);
     qp_us.push_back(std::chrono::duration<double, std::micro>(Clock::now() - qp_start).count());
   }
   const double median = Percentile(tick_us, 0.5);
@@ -90,6 +97,7 @@ nlohmann::json BenchIk(int repetitions) {
   json["qp_share"] = Percentile(qp_us, 0.5) / median;
   json["repetitions"] = repetitions;
   json["variables"] = model.nv();
+  json["robot"] = robot::RobotKindName(kind);
   return json;
 }
 
@@ -117,7 +125,15 @@ void RegisterBenchCommands(CLI::App& app) {
   ik->add_option("--repetitions", *repetitions, "ticks to time")
       ->check(CLI::Range(100, 10000000))
       ->capture_default_str();
-  ik->callback([repetitions]() { std::cout << BenchIk(*repetitions).dump(2) << "\n"; });
+  auto robot_name = std::make_shared<std::string>("digit_like");
+  ik->add_option("--robot", *robot_name, "digit_like or digit_v3")
+      ->check(CLI::IsMember({"digit_like", "digit_v3"}))
+      ->capture_default_str();
+  ik->callback([repetitions, robot_name]() {
+    const robot::RobotKind kind =
+        *robot_name == "digit_v3" ? robot::RobotKind::kDigitV3 : robot::RobotKind::kDigitLike;
+    std::cout << BenchIk(*repetitions, kind).dump(2) << "\n";
+  });
   auto duration = std::make_shared<double>(20.0);
   CLI::App* loop = bench->add_subcommand("loop", "The closed loop (simulation + controller)");
   loop->add_option("--duration", *duration, "simulated seconds of the demo profile")

@@ -201,10 +201,15 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.pd.knee = {1400, 120};
   config.pd.ankle = {400, 60};
   config.pd.arm = {400, 40};
-  // The open-tree inverse dynamics ignores the rods' forces: no swing feed-forward.
-  config.pd.swing_feedforward = false;
-  config.gait.com_height_m = 0.90;
+  // Feed-forward through the rods (the open tree's inverse dynamics misses their forces).
+  config.pd.gravity_feedforward = true;
+  // The loaded leg's reference follows the measurement (no wind-up against the ground through
+  // the springs), the swing leg tracks its path.
+  config.pd.reference_integration = control::ReferenceIntegration::kMeasuredWhenLoaded;
+  // Nearly as tall as the stand (CoM 0.952 m): a bent knee saturates (231 N m) in stance.
+  config.gait.com_height_m = 0.97;
   config.gait.swing_clearance_m = 0.07;
+  config.gait.touchdown_min_phase = 0.85;
   return config;
 }
 

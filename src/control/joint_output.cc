@@ -46,9 +46,15 @@ void JointOutput::IntegrateReference(const Eigen::VectorXd& qvel_desired, const 
                                      bool stepping, robot::Side stance) {
   const double dt = period_s_;
   const double max_offset = pd_.max_reference_offset_rad;
-  const bool from_measured = pd_.reference_integration == ReferenceIntegration::kMeasured;
+  const bool all_measured = pd_.reference_integration == ReferenceIntegration::kMeasured;
+  const bool loaded_measured =
+      pd_.reference_integration == ReferenceIntegration::kMeasuredWhenLoaded;
+  const int loaded_leg = stepping ? static_cast<int>(stance) : -2;  // -2: both legs loaded
   for (int a = 0; a < kActuatorCount; ++a) {
     const robot::JointIndex& joint = actuators_[a].joint;
+    const int leg = actuators_[a].leg;
+    const bool loaded = leg >= 0 && (loaded_leg == -2 || leg == loaded_leg);
+    const bool from_measured = all_measured || (loaded_measured && loaded);
     const double base = from_measured ? q_rad(a) : reference_rad_(a);
     double reference = base + dt * qvel_desired(joint.dof_address);
     reference = std::clamp(reference, joint.position_min_rad, joint.position_max_rad);
@@ -65,7 +71,6 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
                                           const Eigen::VectorXd& feedforward_Nm, bool stepping,
                                           robot::Side stance, double time_since_touchdown_s) {
   const int stance_leg = stepping ? static_cast<int>(stance) : -2;
-  const int swing_leg = stepping ? static_cast<int>(robot::Other(stance)) : -2;
   // Right after touchdown the Kd term reacts to the impact and kicks the new stance leg into its
   // torque limits; ramping Kd in over a few milliseconds removes the bounce.
   const double kd_ramp = pd_.stance_kd_ramp_s > 0.0
@@ -81,7 +86,7 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
     double kd = actuator.gains.kd_Nms_per_rad;
     if (on_stance_leg) kd *= kd_ramp;
     const int dof = actuator.joint.dof_address;
-    const double feedforward = actuator.leg == swing_leg ? feedforward_Nm(dof) : 0.0;
+    const double feedforward = feedforward_Nm(dof);
     const double tau = actuator.gains.kp_Nm_per_rad * (reference_rad_(a) - q_rad(a)) +
                        kd * (qvel_desired(dof) - qdot_radps(a)) + feedforward;
     const double limit = actuator.joint.torque_limit_Nm;

@@ -26,7 +26,7 @@ class JointOutput {
   void ResyncAnkle(robot::Side side, const JointVector& q_rad);
   void IntegrateReference(const Eigen::VectorXd& qvel_desired, const JointVector& q_rad,
                           bool stepping, robot::Side stance);
-  // `feedforward_Nm` (nv) is applied on the swing leg's joints only.
+  // `feedforward_Nm` (nv) is added on every actuated joint but the limp stance ankle.
   const TorqueCommand& Torques(const Eigen::VectorXd& qvel_desired, const JointVector& q_rad,
                                const JointVector& qdot_radps, const Eigen::VectorXd& feedforward_Nm,
                                bool stepping, robot::Side stance, double time_since_touchdown_s);

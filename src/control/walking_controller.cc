@@ -39,9 +39,11 @@ WalkingController::WalkingController(const robot::RobotModel& model,
       references_(settings.gait),
       ik_(model, IkSettingsFor(settings)),
       output_(model, settings.pd, settings.control_period_s),
+      gravity_(model),
       qvel_desired_previous_(Eigen::VectorXd::Zero(model.nv())),
       qacc_desired_(Eigen::VectorXd::Zero(model.nv())),
       feedforward_(Eigen::VectorXd::Zero(model.nv())),
+      feedforward_acceleration_(Eigen::VectorXd::Zero(model.nv())),
       qpos_(Eigen::VectorXd::Zero(model.nq())),
       qvel_(Eigen::VectorXd::Zero(model.nv())),
       qpos_reference_(Eigen::VectorXd::Zero(model.nq())) {
@@ -185,7 +187,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   // The IK integrates the actuated joints from the reference (or the measurement); the floating
   // base always from the measurement.
   qpos_reference_ = qpos_;
-  if (settings_.pd.reference_integration == ReferenceIntegration::kPreviousReference) {
+  if (settings_.pd.reference_integration != ReferenceIntegration::kMeasured) {
     for (int a = 0; a < kActuatorCount; ++a) {
       qpos_reference_(model_->actuated(a).qpos_address) = output_.reference_rad()(a);
     }
@@ -212,10 +214,27 @@ void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired, 
   qvel_desired_previous_ = qvel_desired;
   has_previous_qvel_desired_ = true;
   feedforward_.setZero();
-  if (!settings_.pd.swing_feedforward || !gait_.stepping()) return;
+  const bool stepping = gait_.stepping();
+  if (settings_.pd.gravity_feedforward) {
+    // Every motor, through the closures; the IK's acceleration too when swing feed-forward is on.
+    if (settings_.pd.swing_feedforward && stepping) {
+      feedforward_acceleration_ = settings_.pd.feedforward_scale * qacc_desired_;
+    } else {
+      feedforward_acceleration_.setZero();
+    }
+    feedforward_ =
+        gravity_.Compute(kinematics_, feedforward_acceleration_, !stepping, gait_.stance());
+    return;
+  }
+  if (!settings_.pd.swing_feedforward || !stepping) return;
   // For the swing leg's joints (no contact on that leg) these rows are exactly the torques that
   // realize qddot_d given the base's motion; the stance leg's rows would need the contact force.
-  feedforward_ = settings_.pd.feedforward_scale * kinematics_.InverseDynamics(qacc_desired_);
+  const Eigen::VectorXd& inverse_dynamics = kinematics_.InverseDynamics(qacc_desired_);
+  const robot::Side swing = gait_.swing();
+  for (int j = 0; j < robot::kLegJointCount; ++j) {
+    const int dof = model_->leg(swing, static_cast<robot::LegJoint>(j)).dof_address;
+    feedforward_(dof) = settings_.pd.feedforward_scale * inverse_dynamics(dof);
+  }
 }
 
 void WalkingController::PublishTelemetry() {

@@ -18,6 +18,7 @@
 #include "control/command_shaper.h"
 #include "control/footstep_planner.h"
 #include "control/gait_phase.h"
+#include "control/gravity_compensation.h"
 #include "control/joint_output.h"
 #include "control/lip_state.h"
 #include "control/robot_io.h"
@@ -117,12 +118,14 @@ class WalkingController {
   TaskReferences references_;
   ik::QpInverseKinematics ik_;
   JointOutput output_;
+  GravityCompensation gravity_;
   const ik::IkResult* last_ik_ = nullptr;
 
   // The swing leg's inverse-dynamics feed-forward.
   Eigen::VectorXd qvel_desired_previous_;
   Eigen::VectorXd qacc_desired_;
-  Eigen::VectorXd feedforward_;  // nv
+  Eigen::VectorXd feedforward_;               // nv
+  Eigen::VectorXd feedforward_acceleration_;  // nv: what gravity_ is given
   bool has_previous_qvel_desired_ = false;
 
   Eigen::VectorXd qpos_;

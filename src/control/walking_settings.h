@@ -159,11 +159,17 @@ struct FootstepSettings {
 enum class ReferenceIntegration {
   kPreviousReference,  // q_d <- q_d + dt qdot_d, re-synchronized at stance switches
   kMeasured,           // q_d = q + dt qdot_d (the paper's text)
+  // The loaded legs (the stance leg; both while standing) from the measurement, the swing leg
+  // and the arms from the previous reference: a leg held by the ground must not wind its
+  // reference up against it (Digit v3's springs and rods make that wind-up oscillate), a leg
+  // in the air should track its path.
+  kMeasuredWhenLoaded,
 };
 inline const settings::Names<ReferenceIntegration>& ReferenceIntegrationNames() {
   static const settings::Names<ReferenceIntegration> names = {
       {"previous_reference", ReferenceIntegration::kPreviousReference},
-      {"measured", ReferenceIntegration::kMeasured}};
+      {"measured", ReferenceIntegration::kMeasured},
+      {"measured_when_loaded", ReferenceIntegration::kMeasuredWhenLoaded}};
   return names;
 }
 
@@ -193,6 +199,10 @@ struct PdSettings {
   // Swing leg feed-forward: the inverse-dynamics rows of the swing leg for the low-passed rate of
   // change of the IK's qdot_d; without it the PD lags 4-5 cm at the foot.
   bool swing_feedforward = true;
+  // Feed-forward on every motor through the loop closures (control/gravity_compensation.h): the
+  // torques that hold the measured pose, the weight through the stance sole, and with
+  // swing_feedforward the IK's acceleration too. Digit v3's compliant closed-chain legs need it.
+  bool gravity_feedforward = false;
   double feedforward_acceleration_filter_s = 0.01;
   double feedforward_scale = 1.0;
   double damping_mode_kd_Nms_per_rad = 20.0;
@@ -213,6 +223,9 @@ struct PdSettings {
     f.Number("stance_kd_ramp_s", &S::stance_kd_ramp_s, Closed(0.0, 0.1),
              "new stance leg's Kd ramps from 0");
     f.Flag("swing_feedforward", &S::swing_feedforward, "inverse-dynamics torque on the swing leg");
+    f.Flag("gravity_feedforward", &S::gravity_feedforward,
+           "gravity (and with swing_feedforward the IK's acceleration) torque on every motor, "
+           "through the loop closures");
     f.Number("feedforward_acceleration_filter_s", &S::feedforward_acceleration_filter_s,
              Closed(0.0, 1.0), "low-pass time constant of the desired joint acceleration");
     f.Number("feedforward_scale", &S::feedforward_scale, Closed(0.0, 2.0),

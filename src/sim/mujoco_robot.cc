@@ -1,6 +1,7 @@
 #include "sim/mujoco_robot.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <string>
@@ -37,9 +38,24 @@ const control::Measurement& MujocoRobot::Read() {
   const Clock::time_point start = Clock::now();
   mj_step1(&model_->mj(), &data_.mj());
   physics_s_ += SecondsSince(start);
+  TrackClosureError();
   Measure();
   if (noisy_) AddNoise();
   return measurement_;
+}
+
+void MujocoRobot::TrackClosureError() {
+  // mj_step1 made the constraints: a connect equality's three rows hold p1 - p2 in efc_pos.
+  const mjData& d = data_.mj();
+  for (int row = 0; row + 2 < d.nefc; ++row) {
+    if (d.efc_type[row] != mjCNSTR_EQUALITY) continue;
+    if (model_->mj().eq_type[d.efc_id[row]] != mjEQ_CONNECT) continue;
+    const double error =
+        std::sqrt(d.efc_pos[row] * d.efc_pos[row] + d.efc_pos[row + 1] * d.efc_pos[row + 1] +
+                  d.efc_pos[row + 2] * d.efc_pos[row + 2]);
+    max_closure_error_m_ = std::max(max_closure_error_m_, error);
+    row += 2;
+  }
 }
 
 void MujocoRobot::Measure() {

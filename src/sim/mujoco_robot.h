@@ -52,9 +52,13 @@ class MujocoRobot final : public WalkBackend, public PushTarget {
   int substeps() const { return substeps_; }
   // Wall time spent in MuJoCo's steps (mj_step1, mj_step2, mj_step) since construction.
   double physics_seconds() const { return physics_s_; }
+  // The largest loop-closure error (m) of the simulated robot, over every Read() so far: the
+  // norm of each `connect` equality's p1 - p2 (0 for a robot without closures).
+  double max_closure_error_m() const { return max_closure_error_m_; }
 
  private:
   void Measure();
+  void TrackClosureError();
   void AddNoise();
 
   const robot::RobotModel* model_;
@@ -70,6 +74,7 @@ class MujocoRobot final : public WalkBackend, public PushTarget {
   control::JointVector inverse_gear_ = control::JointVector::Ones();  // 1 / gear per actuator
   std::size_t delay_head_ = 0;
   double physics_s_ = 0.0;
+  double max_closure_error_m_ = 0.0;
 };
 
 }  // namespace lipwalk::sim

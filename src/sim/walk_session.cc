@@ -104,6 +104,7 @@ WalkSummary WalkSession::Finish() {
   summary.realtime_factor = summary.duration_s / wall_s;
   summary.controller_share = loop_.timing().controller_s / wall_s;
   summary.physics_share = robot_.physics_seconds() / wall_s;
+  summary.max_loop_closure_error_m = robot_.max_closure_error_m();
   summary.tick_overruns = loop_.timing().overruns;
   summary.max_tick_s = loop_.timing().max_tick_s;
   if (log_) {

@@ -40,6 +40,7 @@ std::string SummaryJson(const WalkSummary& summary) {
   json["realtime_factor"] = summary.realtime_factor;
   json["controller_share"] = summary.controller_share;
   json["physics_share"] = summary.physics_share;
+  json["max_loop_closure_error_m"] = summary.max_loop_closure_error_m;
   json["wall_time_s"] = summary.wall_time_s;
   json["fault_stop"] = summary.fault_stop;
   json["fault_time_s"] =

@@ -43,8 +43,9 @@ struct WalkSummary {
   double mean_lateral_error = 0.0;      // mean ||e|| of the frontal plane over steps after 10 s
   double wall_time_s = 0.0;
   double realtime_factor = 0.0;
-  double controller_share = 0.0;  // wall time in the controller's Step() / wall time
-  double physics_share = 0.0;     // wall time in the physics (MuJoCo's steps) / wall time
+  double controller_share = 0.0;          // wall time in the controller's Step() / wall time
+  double physics_share = 0.0;             // wall time in the physics (MuJoCo's steps) / wall time
+  double max_loop_closure_error_m = 0.0;  // simulated robot's largest rod-closure error (Digit v3)
   // Control ticks whose controller Step() took longer than the control period (wall clock,
   // std::chrono::steady_clock). In simulation the physics waits, so an overrun changes nothing
   // but is counted; on hardware the motors would keep the previous torques for that tick.

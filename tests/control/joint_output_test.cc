@@ -68,7 +68,9 @@ TEST(JointOutputTest, TheNewStanceLegsKdRampsInAfterTouchdown) {
               -f.pd.knee.kd_Nms_per_rad * f.qdot(swing_knee), 1e-12);
 }
 
-TEST(JointOutputTest, FeedForwardActsOnTheSwingLegOnly) {
+TEST(JointOutputTest, FeedForwardActsOnEveryJointButTheLimpStanceAnkle) {
+  // The controller decides which joints get which feed-forward (the swing leg's inverse
+  // dynamics, gravity on every motor); JointOutput adds it wherever a motor is not limp.
   Fixture f;
   f.qdot.setZero();
   const TorqueCommand& torque =
@@ -76,7 +78,12 @@ TEST(JointOutputTest, FeedForwardActsOnTheSwingLegOnly) {
   for (int j = 0; j < robot::kLegJointCount; ++j) {
     const auto joint = static_cast<robot::LegJoint>(j);
     EXPECT_NEAR(torque.torque_Nm(f.Leg(Side::kRight, joint)), 0.7, 1e-12) << j;
-    if (j < robot::kFootMotorA) EXPECT_EQ(torque.torque_Nm(f.Leg(Side::kLeft, joint)), 0.0) << j;
+    const bool limp = j == robot::kFootMotorA || j == robot::kFootMotorB;
+    EXPECT_NEAR(torque.torque_Nm(f.Leg(Side::kLeft, joint)), limp ? 0.0 : 0.7, 1e-12) << j;
+  }
+  for (int j = 0; j < robot::kArmJointCount; ++j) {
+    const int a = Model().arm(Side::kLeft, static_cast<robot::ArmJoint>(j)).actuator_id;
+    EXPECT_NEAR(torque.torque_Nm(a), 0.7, 1e-12) << j;
   }
 }
 

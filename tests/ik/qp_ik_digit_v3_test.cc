@@ -1,0 +1,165 @@
+// The walking IK on Digit v3's closed chains, kinematically: qdot_d integrated tick after tick
+// (the ideal joint tracking the IK assumes). The loops must stay closed to first order, the
+// springs and the limp stance toe motors must not move, and the tasks must be reached through
+// the chains.
+
+#include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
+
+#include <Eigen/Core>
+
+#include <random>
+
+#include "ik/point_coincidence_constraint.h"
+#include "ik/qp_ik.h"
+#include "robot/kinematics.h"
+#include "robot/loop_closure.h"
+#include "robot/robot_model.h"
+
+namespace lipwalk::ik {
+namespace {
+
+using robot::Kinematics;
+using robot::RobotKind;
+using robot::RobotModel;
+using robot::Side;
+
+constexpr double kDt = 0.001;
+
+const RobotModel& Model() {
+  static const RobotModel model =
+      RobotModel::Load(RobotModel::DefaultScenePath(RobotKind::kDigitV3), RobotKind::kDigitV3);
+  return model;
+}
+
+double ClosureResidual_m(const Eigen::VectorXd& qpos) {
+  robot::RobotData data(Model());
+  Eigen::Map<Eigen::VectorXd>(data.mj().qpos, Model().nq()) = qpos;
+  return robot::MaxConnectResidual_m(&Model().mj(), &data.mj());
+}
+
+struct Outcome {
+  double max_closure_residual_m = 0;
+  double swing_error_m = 0;
+  double com_error_m = 0;
+  double stance_drift_m = 0;
+  double max_spring_motion_rad = 0;
+  double max_stance_toe_motion_rad = 0;
+  int failed_solves = 0;
+};
+
+Outcome RunSingleSupport(Side stance, const Eigen::Vector3d& com_shift_W,
+                         const Eigen::Vector3d& swing_shift_W, int ticks) {
+  const RobotModel& model = Model();
+  IkSettings settings;
+  settings.dt_s = kDt;
+  QpInverseKinematics ik(model, settings);
+  Kinematics kinematics(model);
+  Eigen::VectorXd qpos = ik.nominal_qpos();
+  const Eigen::VectorXd qpos_start = qpos;
+  Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.nv());
+  kinematics.Update(qpos, qvel);
+  const Side swing = robot::Other(stance);
+  IkTargets targets;
+  targets.stance = stance;
+  targets.com_position_W = kinematics.com_position_W() + com_shift_W;
+  targets.torso_orientation_W = kinematics.site_pose(model.torso_site()).orientation_W();
+  const robot::FramePose swing_start = kinematics.site_pose(model.sole_site(swing));
+  targets.swing_position_W = swing_start.position_W + swing_shift_W;
+  targets.swing_orientation_W = swing_start.orientation_W();
+  const Eigen::Vector3d stance_start = kinematics.site_pose(model.sole_site(stance)).position_W;
+  Outcome out;
+  for (int tick = 0; tick < ticks; ++tick) {
+    const IkResult& result = ik.Solve(kinematics, targets, qpos);
+    if (result.status != qp::QpStatus::kSolved) ++out.failed_solves;
+    mj_integratePos(&model.mj(), qpos.data(), result.qvel_desired.data(), kDt);
+    kinematics.Update(qpos, qvel);
+    out.max_closure_residual_m = std::max(out.max_closure_residual_m, ClosureResidual_m(qpos));
+  }
+  out.swing_error_m =
+      (kinematics.site_pose(model.sole_site(swing)).position_W - targets.swing_position_W).norm();
+  out.com_error_m = (kinematics.com_position_W() - targets.com_position_W).norm();
+  out.stance_drift_m =
+      (kinematics.site_pose(model.sole_site(stance)).position_W - stance_start).norm();
+  for (const robot::JointIndex& spring : model.springs()) {
+    out.max_spring_motion_rad =
+        std::max(out.max_spring_motion_rad,
+                 std::abs(qpos(spring.qpos_address) - qpos_start(spring.qpos_address)));
+  }
+  for (robot::LegJoint j : {robot::kFootMotorA, robot::kFootMotorB}) {
+    const int address = model.leg(stance, j).qpos_address;
+    out.max_stance_toe_motion_rad =
+        std::max(out.max_stance_toe_motion_rad, std::abs(qpos(address) - qpos_start(address)));
+  }
+  return out;
+}
+
+TEST(DigitV3Closures, JacobianRowsMatchFiniteDifferencesOnTheManifold) {
+  // Each closure row J = J_body1(p1) - J_body2(p2) against the central difference of p1 - p2
+  // along random velocities (mj_integratePos: the rods' balls on SO(3)), at poses around the stand.
+  const RobotModel& model = Model();
+  Kinematics kinematics(model);
+  std::mt19937_64 rng(3);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  const double h = 1e-6;
+  for (int trial = 0; trial < 5; ++trial) {
+    Eigen::VectorXd qpos = Eigen::Map<const Eigen::VectorXd>(
+        model.mj().key_qpos + model.stand_key() * model.nq(), model.nq());
+    Eigen::VectorXd offset(model.nv());
+    for (int v = 0; v < model.nv(); ++v) offset(v) = 0.1 * normal(rng);
+    mj_integratePos(&model.mj(), qpos.data(), offset.data(), 1.0);
+    Eigen::VectorXd direction(model.nv());
+    for (int v = 0; v < model.nv(); ++v) direction(v) = normal(rng);
+    const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
+    for (const robot::LoopClosure& c : model.closures()) {
+      PointCoincidenceConstraint closure(
+          model,
+          BodyPoint{c.body1, Eigen::Vector3d(c.anchor1_B[0], c.anchor1_B[1], c.anchor1_B[2])},
+          BodyPoint{c.body2, Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2])});
+      kinematics.Update(qpos, zero);
+      Eigen::MatrixXd jacobian(3, model.nv());
+      Eigen::VectorXd rhs(3);
+      closure.ComputeEqualities(kinematics, jacobian, rhs);
+      Eigen::VectorXd plus = qpos, minus = qpos;
+      mj_integratePos(&model.mj(), plus.data(), direction.data(), h);
+      mj_integratePos(&model.mj(), minus.data(), direction.data(), -h);
+      Eigen::VectorXd value_plus(3), value_minus(3);
+      kinematics.Update(plus, zero);
+      closure.Value(kinematics, value_plus);
+      kinematics.Update(minus, zero);
+      closure.Value(kinematics, value_minus);
+      const Eigen::Vector3d numeric = (value_plus - value_minus) / (2.0 * h);
+      const Eigen::Vector3d analytic = jacobian * direction;
+      EXPECT_LT((numeric - analytic).norm(), 1e-7 * (1.0 + analytic.norm()))
+          << "closure " << c.equality_id << " trial " << trial;
+      EXPECT_EQ(rhs.norm(), 0.0);
+    }
+  }
+}
+
+class DigitV3SingleSupport : public ::testing::TestWithParam<Side> {};
+
+TEST_P(DigitV3SingleSupport, ReachesTheSwingTargetThroughTheChainsKeepingThemClosed) {
+  // The CoM toward the stance foot and up a little; the swing foot 6 cm up and 8 cm forward.
+  const Side stance = GetParam();
+  const double toward_stance = stance == Side::kLeft ? 0.03 : -0.03;
+  const Outcome out = RunSingleSupport(stance, Eigen::Vector3d(0.0, toward_stance, 0.005),
+                                       Eigen::Vector3d(0.08, 0.0, 0.06), 1500);
+  EXPECT_EQ(out.failed_solves, 0);
+  // First order: the closures' rows keep p1 - p2 constant; 1.5 s of 1 ms Euler steps leave
+  // second-order residue only (the stand starts at < 1e-15 m).
+  EXPECT_LT(out.max_closure_residual_m, 1e-4);
+  EXPECT_LT(out.swing_error_m, 0.005);
+  EXPECT_LT(out.stance_drift_m, 1e-4);
+  EXPECT_LT(out.max_spring_motion_rad, 1e-12);      // held still: zero rate (to rounding)
+  EXPECT_LT(out.max_stance_toe_motion_rad, 1e-12);  // limp: the measured rate, zero here
+}
+
+INSTANTIATE_TEST_SUITE_P(BothStances, DigitV3SingleSupport,
+                         ::testing::Values(Side::kLeft, Side::kRight),
+                         [](const ::testing::TestParamInfo<Side>& info) {
+                           return std::string(robot::SideName(info.param));
+                         });
+
+}  // namespace
+}  // namespace lipwalk::ik
