@@ -154,6 +154,12 @@
     <numeric name="velocity_limit:right_elbow" data="4.6"/>
   </custom>
 
+  <!-- The IMU's accelerometer (specific force, site frame = torso frame); its gyro is the free
+       joint's body-frame rate and its orientation the torso's (src/sim/mujoco_robot.h). -->
+  <sensor>
+    <accelerometer name="torso_accelerometer" site="torso_imu"/>
+  </sensor>
+
   <actuator>
     <motor name="left_hip_roll" joint="left_hip_roll" ctrlrange="-116.7 116.7"/>
     <motor name="left_hip_yaw" joint="left_hip_yaw" ctrlrange="-79 79"/>

@@ -20,11 +20,11 @@ cases:
       world: {friction: 0.5}
   - name: sensor-noise
     group: mismatch
-    label: "sensor noise: encoders 1e-3 rad, joint rates 1e-2 rad/s, IMU tilt 5e-3 rad, gyro 1e-2 rad/s (Gaussian, per tick)"
+    label: "sensor noise beyond the default sensors: encoders 1e-3 rad, joint rates 1e-2 rad/s, IMU tilt 5e-3 rad, gyro 1e-2 rad/s (Gaussian, per tick)"
     set:
       world:
-        sensor_noise: {encoder_rad: 1e-3, encoder_velocity_radps: 1e-2, imu_tilt_rad: 5e-3,
-                       gyro_radps: 1e-2}
+        sensors: {encoder_noise_rad: 1e-3, joint_velocity_noise_radps: 1e-2,
+                  imu_tilt_noise_rad: 5e-3, gyro_noise_radps: 1e-2}
   - name: latency-2ms
     group: mismatch
     label: "actuation latency 2 ms"

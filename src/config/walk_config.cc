@@ -83,14 +83,45 @@ void Payload::Describe(Fields& f) {
 }
 
 template <class Fields>
-void SensorNoise::Describe(Fields& f) {
-  using S = SensorNoise;
+void RobotEstimateError::Describe(Fields& f) {
+  using S = RobotEstimateError;
   f.Flow();
-  f.Number("encoder_rad", &S::encoder_rad, Closed(0.0, 0.1), "joint position noise, std");
-  f.Number("encoder_velocity_radps", &S::encoder_velocity_radps, Closed(0.0, 1.0),
-           "joint velocity noise, std");
-  f.Number("imu_tilt_rad", &S::imu_tilt_rad, Closed(0.0, 0.1), "IMU roll / pitch noise, std");
-  f.Number("gyro_radps", &S::gyro_radps, Closed(0.0, 1.0), "IMU angular rate noise, std");
+  f.Number("velocity_noise_mps", &S::velocity_noise_mps, Closed(0.0, 1.0),
+           "white noise on its velocity, std");
+  f.Number("velocity_bias_mps", &S::velocity_bias_mps, Closed(0.0, 1.0),
+           "std of its constant velocity bias per axis");
+}
+
+template <class Fields>
+void Sensors::Describe(Fields& f) {
+  using S = Sensors;
+  f.Number("encoder_resolution_rad", &S::encoder_resolution_rad, Closed(0.0, 0.1),
+           "joint encoder quantum (2 pi / 2^18: an 18-bit absolute encoder); 0: exact");
+  f.Number("encoder_noise_rad", &S::encoder_noise_rad, Closed(0.0, 0.1),
+           "joint position white noise, std");
+  f.Choice("joint_velocity", &S::joint_velocity, JointVelocitySourceNames(),
+           "joint rates: differentiated encoders, or the simulator's exact rates");
+  f.Number("joint_velocity_filter_s", &S::joint_velocity_filter_s, Closed(0.0, 0.1),
+           "low-pass time constant on the differentiated encoders");
+  f.Number("joint_velocity_noise_radps", &S::joint_velocity_noise_radps, Closed(0.0, 1.0),
+           "joint velocity white noise, std");
+  f.Number("torque_noise_Nm", &S::torque_noise_Nm, Closed(0.0, 50.0),
+           "white noise on the drives' reported torque, std");
+  f.Number("imu_tilt_noise_rad", &S::imu_tilt_noise_rad, Closed(0.0, 0.1),
+           "IMU orientation roll / pitch white noise, std");
+  f.Number("imu_yaw_drift_radps", &S::imu_yaw_drift_radps, Closed(0.0, 0.1),
+           "IMU orientation heading drift rate");
+  f.Number("gyro_noise_radps", &S::gyro_noise_radps, Closed(0.0, 1.0),
+           "gyro white noise, std, each axis");
+  f.Number("gyro_bias_walk_radps_per_sqrt_s", &S::gyro_bias_walk_radps_per_sqrt_s,
+           Closed(0.0, 0.1), "gyro bias random walk");
+  f.Number("accelerometer_noise_mps2", &S::accelerometer_noise_mps2, Closed(0.0, 10.0),
+           "accelerometer white noise, std, each axis");
+  f.Number("accelerometer_bias_mps2", &S::accelerometer_bias_mps2, Closed(0.0, 10.0),
+           "std of the accelerometer's constant bias per axis");
+  f.Int("latency_ticks", &S::latency_ticks, 0, 20, "every reading is this many control ticks old");
+  f.Section("robot_estimate", &S::robot_estimate,
+            "error of the robot's own base estimate (estimator: robot)");
 }
 
 template <class Fields>
@@ -107,7 +138,7 @@ void WorldConfig::Describe(Fields& f) {
   f.Number("friction", &S::friction, Closed(0.05, 3.0), "ground sliding friction coefficient");
   f.Section("terrain", &S::terrain, "the ground");
   f.Section("payload", &S::payload, "payload on the torso (world only)");
-  f.Section("sensor_noise", &S::sensor_noise, "Gaussian noise per tick, seeded by sim.seed");
+  f.Section("sensors", &S::sensors, "the robot's sensor models, seeded by sim.seed");
   f.Int("actuation_delay_ticks", &S::actuation_delay_ticks, 0, 20,
         "torques reach the motors this many control ticks late");
   f.Section("measurement_fault", &S::measurement_fault, "invalid measurements from t_s on");

@@ -1,8 +1,9 @@
 #pragma once
 // The `world:` section of a walk configuration: what the simulated world has that the
 // controller's model does not (the controller's model is always the unmodified scene). The
-// defaults are the world as modelled: friction 1, flat ground, no payload, exact sensors, no
-// latency, no fault. Keys are declared in Describe() (walk_config.cc).
+// defaults are the world as modelled (friction 1, flat ground, no payload, no actuation latency,
+// no fault) seen through a Digit-like robot's sensors (noise, quantization, bias, drift, 1 ms
+// latency). Keys are declared in Describe() (walk_config.cc).
 
 #include <array>
 #include <string>
@@ -56,17 +57,58 @@ struct Payload {
   static void Describe(Fields& f);
 };
 
-// Gaussian white noise on what the controller measures, drawn every tick from a std::mt19937_64
-// seeded with sim.seed (same seed, same noise). Standard deviations.
-struct SensorNoise {
-  double encoder_rad = 0.0;             // joint positions
-  double encoder_velocity_radps = 0.0;  // joint velocities
-  double imu_tilt_rad = 0.0;            // roll and pitch of the IMU orientation (a small rotation)
-  double gyro_radps = 0.0;              // IMU angular rate, each axis
+// What the simulated robot's sensors report (the sensor models of src/sim/sensor_model.h), every
+// random draw from a std::mt19937_64 seeded with sim.seed (same seed, same readings). The
+// defaults are a Digit-like robot's sensors (docs/estimation.md): 18-bit absolute joint encoders,
+// drive velocities differentiated from them, a tactical-grade MEMS IMU, 1 ms of latency.
+enum class JointVelocitySource { kDifferentiated, kExact };
 
-  bool any() const {
-    return encoder_rad > 0.0 || encoder_velocity_radps > 0.0 || imu_tilt_rad > 0.0 ||
-           gyro_radps > 0.0;
+inline const settings::Names<JointVelocitySource>& JointVelocitySourceNames() {
+  static const settings::Names<JointVelocitySource> names = {
+      {"differentiated", JointVelocitySource::kDifferentiated},
+      {"exact", JointVelocitySource::kExact}};
+  return names;
+}
+
+// The stand-in for Agility's base estimate (used with `estimator: robot`): the true base
+// velocity plus a constant bias (drawn once per axis, std velocity_bias_mps) and white noise;
+// its position integrates the same error, so it drifts like an estimator's would.
+struct RobotEstimateError {
+  double velocity_noise_mps = 0.02;
+  double velocity_bias_mps = 0.01;
+
+  template <class Fields>
+  static void Describe(Fields& f);
+};
+
+struct Sensors {
+  double encoder_resolution_rad = 2.396844980841822e-05;  // 2 pi / 2^18; 0: not quantized
+  double encoder_noise_rad = 0.0;                         // white, std, before quantization
+  JointVelocitySource joint_velocity = JointVelocitySource::kDifferentiated;
+  double joint_velocity_filter_s = 0.001;  // first-order low pass on the differences
+  double joint_velocity_noise_radps = 0.0;
+  double torque_noise_Nm = 0.5;        // on the drives' reported torque
+  double imu_tilt_noise_rad = 0.001;   // roll / pitch of the IMU's orientation, white, std
+  double imu_yaw_drift_radps = 5e-5;   // the IMU's heading drifts at this rate
+  double gyro_noise_radps = 0.002;     // white, std, each axis
+  double gyro_bias_walk_radps_per_sqrt_s = 2e-5;
+  double accelerometer_noise_mps2 = 0.05;  // white, std, each axis
+  double accelerometer_bias_mps2 = 0.05;   // constant per axis, drawn with this std
+  int latency_ticks = 1;                   // every reading is this many control ticks old
+  RobotEstimateError robot_estimate;
+
+  // Exact, immediate readings (joint velocities from the simulator): what the tests of the
+  // controller without sensors use.
+  static Sensors Exact() {
+    Sensors s;
+    s.encoder_resolution_rad = 0.0;
+    s.joint_velocity = JointVelocitySource::kExact;
+    s.torque_noise_Nm = s.imu_tilt_noise_rad = s.imu_yaw_drift_radps = s.gyro_noise_radps = 0.0;
+    s.gyro_bias_walk_radps_per_sqrt_s = s.accelerometer_noise_mps2 = 0.0;
+    s.accelerometer_bias_mps2 = 0.0;
+    s.latency_ticks = 0;
+    s.robot_estimate.velocity_noise_mps = s.robot_estimate.velocity_bias_mps = 0.0;
+    return s;
   }
   template <class Fields>
   static void Describe(Fields& f);
@@ -87,7 +129,7 @@ struct WorldConfig {
   double friction = 1.0;  // floor (and feet, terrain) sliding friction coefficient
   Terrain terrain;
   Payload payload;
-  SensorNoise sensor_noise;
+  Sensors sensors;
   int actuation_delay_ticks = 0;  // torques reach the motors this many control ticks late
   MeasurementFault measurement_fault;
 

@@ -1,8 +1,9 @@
 #pragma once
 // What crosses the boundary between the controller and a robot, simulated or real: measurements
-// in, joint torques out. The measurement holds only what a real Digit-like robot measures or
-// estimates on board. The simulator backend fills the base estimate from MuJoCo's true state
-// where hardware would run a state estimator (see README, "What is simulated").
+// in, joint torques out. The measurement holds only what Digit's low-level API gives (motor
+// encoders and torques, the raw IMU, and Agility's own base estimate, flagged as such): no foot
+// switches and no simulator truth. Foot contact and the base's velocity are estimated on board
+// (src/estimation); the simulator's truth reaches only the runner's judge and the log.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -13,15 +14,21 @@ inline constexpr int kActuatorCount = 20;  // 12 leg + 8 arm joints, in the mode
 using JointVector = Eigen::Matrix<double, kActuatorCount, 1>;
 
 struct Measurement {
-  double time_s = 0.0;
-  JointVector joint_position_rad = JointVector::Zero();                   // encoders
-  JointVector joint_velocity_radps = JointVector::Zero();                 // differentiated encoders
-  Eigen::Quaterniond imu_orientation_W = Eigen::Quaterniond::Identity();  // torso, from the IMU
-  Eigen::Vector3d imu_angular_velocity_B = Eigen::Vector3d::Zero();       // gyro, torso frame
-  // State-estimator outputs (base = torso origin). On hardware: leg odometry fused with the IMU.
+  double time_s = 0.0;  // when the sample was taken (the robot's clock)
+  JointVector joint_position_rad = JointVector::Zero();    // motor encoders, joint side
+  JointVector joint_velocity_radps = JointVector::Zero();  // from the drives (differentiated)
+  JointVector joint_torque_Nm = JointVector::Zero();       // as the drives report it
+  // The IMU (on the torso, axes = the torso's): its own orientation estimate (tilt from gravity,
+  // heading integrated: it drifts), the gyro, and the accelerometer's specific force (a - g,
+  // reads +9.81 up at rest), body frame.
+  Eigen::Quaterniond imu_orientation_W = Eigen::Quaterniond::Identity();
+  Eigen::Vector3d imu_angular_velocity_B = Eigen::Vector3d::Zero();
+  Eigen::Vector3d imu_linear_acceleration_B = Eigen::Vector3d::Zero();
+  // The robot's own base estimate (Agility's estimator; base = torso origin), when the backend
+  // has one. Used only with `estimator: robot`.
+  bool base_estimate_valid = false;
   Eigen::Vector3d base_position_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_linear_velocity_W = Eigen::Vector3d::Zero();
-  bool foot_contact[2] = {true, true};  // left, right: foot switches / contact estimate
 };
 
 struct TorqueCommand {

@@ -12,7 +12,8 @@ using robot::Side;
 
 bool AllFinite(const Measurement& m) {
   return m.joint_position_rad.allFinite() && m.joint_velocity_radps.allFinite() &&
-         m.imu_orientation_W.coeffs().allFinite() && m.imu_angular_velocity_B.allFinite() &&
+         m.joint_torque_Nm.allFinite() && m.imu_orientation_W.coeffs().allFinite() &&
+         m.imu_angular_velocity_B.allFinite() && m.imu_linear_acceleration_B.allFinite() &&
          m.base_position_W.allFinite() && m.base_linear_velocity_W.allFinite() &&
          std::isfinite(m.time_s);
 }
@@ -27,10 +28,12 @@ ik::IkSettings IkSettingsFor(const WalkingSettings& settings) {
 }  // namespace
 
 WalkingController::WalkingController(const robot::RobotModel& model,
-                                     const WalkingSettings& settings, std::mt19937_64& rng)
+                                     const WalkingSettings& settings, std::mt19937_64& rng,
+                                     const estimation::TruthSource* truth)
     : model_(&model),
       settings_(settings),
       kinematics_(model),
+      estimator_(model, settings.estimator, settings.estimation, truth),
       command_(settings.envelope),
       gait_(settings.gait),
       lip_(model, settings.gait, settings.footstep.velocity_source),
@@ -56,24 +59,26 @@ void WalkingController::EnterDampingMode() {
 }
 
 bool WalkingController::LoadMeasurement(const Measurement& m) {
-  if (!AllFinite(m)) return false;
+  if (!AllFinite(m) || !estimator_.Accepts(m)) return false;
+  // The base and the contacts: the state estimator's (src/estimation), from the measurement.
+  const estimation::StateEstimate& base = estimator_.Update(m);
   measured_q_ = m.joint_position_rad;
   measured_qdot_ = m.joint_velocity_radps;
-  qpos_.head<3>() = m.base_position_W;
-  const Eigen::Quaterniond q = m.imu_orientation_W.normalized();
+  qpos_.head<3>() = base.position_W;
+  const Eigen::Quaterniond q = base.orientation_W.normalized();
   qpos_(3) = q.w();
   qpos_(4) = q.x();
   qpos_(5) = q.y();
   qpos_(6) = q.z();
-  qvel_.head<3>() = m.base_linear_velocity_W;
-  qvel_.segment<3>(3) = m.imu_angular_velocity_B;  // MuJoCo's free joint: body-frame rates
+  qvel_.head<3>() = base.linear_velocity_W;
+  qvel_.segment<3>(3) = base.angular_velocity_B;  // MuJoCo's free joint: body-frame rates
   for (int a = 0; a < kActuatorCount; ++a) {
     const robot::JointIndex& joint = model_->actuated(a);
     qpos_(joint.qpos_address) = m.joint_position_rad(a);
     qvel_(joint.dof_address) = m.joint_velocity_radps(a);
   }
-  foot_contact_[0] = m.foot_contact[0];
-  foot_contact_[1] = m.foot_contact[1];
+  foot_contact_[0] = base.contact[0];
+  foot_contact_[1] = base.contact[1];
   kinematics_.Update(qpos_, qvel_);
   return true;
 }

@@ -23,6 +23,7 @@
 #include "control/robot_io.h"
 #include "control/task_references.h"
 #include "control/walking_settings.h"
+#include "estimation/state_estimator.h"
 #include "ik/qp_ik.h"
 #include "robot/kinematics.h"
 #include "robot/robot_model.h"
@@ -75,9 +76,10 @@ struct ControllerTelemetry {
 
 class WalkingController {
  public:
-  // `rng` draws the regulators' fixed input weights; it is not kept.
+  // `rng` draws the regulators' fixed input weights; it is not kept. `truth`: the simulator's
+  // state, required (and only used) with `estimator: truth`; not owned.
   WalkingController(const robot::RobotModel& model, const WalkingSettings& settings,
-                    std::mt19937_64& rng);
+                    std::mt19937_64& rng, const estimation::TruthSource* truth = nullptr);
 
   // One control tick. The first call starts the start-up sequence (stand, then step in place,
   // then follow the command).
@@ -93,6 +95,7 @@ class WalkingController {
   const ControllerTelemetry& telemetry() const { return telemetry_; }
   const ik::IkResult& last_ik() const { return *last_ik_; }
   const robot::Kinematics& kinematics() const { return kinematics_; }
+  const estimation::StateEstimator& estimator() const { return estimator_; }
   const JointVector& joint_reference_rad() const { return output_.reference_rad(); }
   const WalkingSettings& settings() const { return settings_; }
 
@@ -110,6 +113,7 @@ class WalkingController {
   const robot::RobotModel* model_;
   WalkingSettings settings_;
   robot::Kinematics kinematics_;
+  estimation::StateEstimator estimator_;
   CommandShaper command_;
   GaitPhase gait_;
   LipStateEstimator lip_;

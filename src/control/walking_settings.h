@@ -9,6 +9,7 @@
 
 #include "adaptation/neural_regulator.h"
 #include "common/settings.h"
+#include "estimation/estimator_settings.h"
 #include "ik/qp_ik.h"
 #include "lip/step_gains.h"
 
@@ -239,6 +240,8 @@ struct WalkingSettings {
   adaptation::RegulatorConfig regulator = WalkingRegulatorDefaults();
   ik::IkSettings ik;
   PdSettings pd;
+  estimation::EstimatorKind estimator = estimation::EstimatorKind::kOnboard;
+  estimation::EstimatorSettings estimation;
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -251,6 +254,9 @@ struct WalkingSettings {
     f.Section("regulator", &S::regulator, "neural regulator of the footstep");
     f.Section("ik", &S::ik, "QP inverse kinematics: task weights and gains (1/s)");
     f.Section("pd", &S::pd, "joint reference and PD: kp [0, 5000] Nm/rad, kd [0, 500] Nm s/rad");
+    f.Choice("estimator", &S::estimator, estimation::EstimatorKindNames(),
+             "what the controller walks on: truth (simulator), onboard, robot (its own estimate)");
+    f.Section("estimation", &S::estimation, "the onboard state estimator");
   }
 };
 

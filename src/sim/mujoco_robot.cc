@@ -19,7 +19,9 @@ double SecondsSince(Clock::time_point start) {
 }  // namespace
 
 MujocoRobot::MujocoRobot(const robot::RobotModel& model, double control_dt_s)
-    : model_(&model), data_(model) {
+    : model_(&model),
+      data_(model),
+      sensors_(config::Sensors::Exact(), control_dt_s, 0) {
   const double timestep = model.mj().opt.timestep;
   substeps_ = static_cast<int>(std::lround(control_dt_s / timestep));
   if (substeps_ < 1 || std::abs(substeps_ * timestep - control_dt_s) > 1e-9) {
@@ -28,6 +30,11 @@ MujocoRobot::MujocoRobot(const robot::RobotModel& model, double control_dt_s)
                      " s (control_dt_s)");
   }
   data_.ResetToStand(model);
+  const int sensor = mj_name2id(&model.mj(), mjOBJ_SENSOR, "torso_accelerometer");
+  if (sensor >= 0 && model.mj().sensor_type[sensor] == mjSENS_ACCELEROMETER) {
+    accelerometer_address_ = model.mj().sensor_adr[sensor];
+  }
+  previous_velocity_W_ = Eigen::Map<const Eigen::Vector3d>(data_.mj().qvel);
 }
 
 const control::Measurement& MujocoRobot::Read() {
@@ -35,62 +42,65 @@ const control::Measurement& MujocoRobot::Read() {
   mj_step1(&model_->mj(), &data_.mj());
   physics_s_ += SecondsSince(start);
   Measure();
-  if (noisy_) AddNoise();
-  return measurement_;
+  measurement_ = sensor_model_ ? &sensors_.Sample(exact_) : &exact_;
+  return *measurement_;
 }
 
 void MujocoRobot::Measure() {
   const mjData& d = data_.mj();
-  control::Measurement& out = measurement_;
+  control::Measurement& out = exact_;
   out.time_s = d.time;
   for (int a = 0; a < control::kActuatorCount; ++a) {
     const robot::JointIndex& joint = model_->actuated(a);
     out.joint_position_rad(a) = d.qpos[joint.qpos_address];
     out.joint_velocity_radps(a) = d.qvel[joint.dof_address];
+    out.joint_torque_Nm(a) = d.actuator_force[joint.actuator_id];
   }
-  // The state estimator's place: the simulator's base state (see README).
-  out.base_position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
+  // The IMU at the torso's origin, axes the torso's.
   out.imu_orientation_W = Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
-  out.base_linear_velocity_W = Eigen::Map<const Eigen::Vector3d>(d.qvel);
   out.imu_angular_velocity_B = Eigen::Map<const Eigen::Vector3d>(d.qvel + 3);
-  out.foot_contact[0] = out.foot_contact[1] = false;
+  const Eigen::Vector3d gravity_W(model_->mj().opt.gravity);
+  const Eigen::Vector3d velocity_W = Eigen::Map<const Eigen::Vector3d>(d.qvel);
+  if (acceleration_samples_ > 0) {
+    out.imu_linear_acceleration_B = acceleration_sum_B_ / acceleration_samples_;
+  } else {
+    // No physics step yet, or no accelerometer: the torso's velocity change over the period.
+    const Eigen::Vector3d a_W = d.time > 0.0
+                                    ? Eigen::Vector3d((velocity_W - previous_velocity_W_) /
+                                                      control_dt_s())
+                                    : Eigen::Vector3d::Zero();
+    out.imu_linear_acceleration_B = out.imu_orientation_W.conjugate() * (a_W - gravity_W);
+  }
+  previous_velocity_W_ = velocity_W;
+  acceleration_sum_B_.setZero();
+  acceleration_samples_ = 0;
+  // The robot's own base estimate, before its error model: the true base state.
+  out.base_estimate_valid = true;
+  out.base_position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
+  out.base_linear_velocity_W = velocity_W;
+}
+
+void MujocoRobot::AccumulateAcceleration() {
+  // After a physics step: its accelerometer reading (computed at the step's start state).
+  if (accelerometer_address_ < 0) return;
+  acceleration_sum_B_ += Eigen::Map<const Eigen::Vector3d>(data_.mj().sensordata +
+                                                           accelerometer_address_);
+  ++acceleration_samples_;
+}
+
+bool MujocoRobot::TrueFootContact(robot::Side side) const {
+  const mjData& d = data_.mj();
+  const int foot = model_->foot_geom(side);
   for (int c = 0; c < d.ncon; ++c) {
     const mjContact& contact = d.contact[c];
-    for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
-      const int foot = model_->foot_geom(side);
-      if ((contact.geom1 == foot || contact.geom2 == foot) && contact.dist < 1e-3) {
-        out.foot_contact[static_cast<int>(side)] = true;
-      }
-    }
+    if ((contact.geom1 == foot || contact.geom2 == foot) && contact.dist < 1e-3) return true;
   }
+  return false;
 }
 
-void MujocoRobot::AddNoise() {
-  control::Measurement& out = measurement_;
-  for (int a = 0; a < control::kActuatorCount; ++a) {
-    out.joint_position_rad(a) += noise_.encoder_rad * normal_(noise_rng_);
-    out.joint_velocity_radps(a) += noise_.encoder_velocity_radps * normal_(noise_rng_);
-  }
-  // Tilt error: a small rotation about a horizontal axis of the world, applied to the
-  // orientation (roll / pitch error; the heading is left exact).
-  const double ex = noise_.imu_tilt_rad * normal_(noise_rng_);
-  const double ey = noise_.imu_tilt_rad * normal_(noise_rng_);
-  const Eigen::Vector3d tilt(ex, ey, 0.0);
-  if (tilt.norm() > 0.0) {
-    out.imu_orientation_W = Eigen::Quaterniond(Eigen::AngleAxisd(tilt.norm(), tilt.normalized())) *
-                            out.imu_orientation_W;
-  }
-  for (int i = 0; i < 3; ++i) {
-    out.imu_angular_velocity_B(i) += noise_.gyro_radps * normal_(noise_rng_);
-  }
-}
-
-void MujocoRobot::SetNoise(const Noise& noise, std::uint64_t seed) {
-  noise_ = noise;
-  noisy_ = noise.encoder_rad > 0.0 || noise.encoder_velocity_radps > 0.0 ||
-           noise.imu_tilt_rad > 0.0 || noise.gyro_radps > 0.0;
-  noise_rng_.seed(seed);
-  normal_.reset();
+void MujocoRobot::SetSensors(const config::Sensors& sensors, std::uint64_t seed) {
+  sensors_ = SensorModel(sensors, control_dt_s(), seed);
+  sensor_model_ = true;
 }
 
 void MujocoRobot::SetActuationDelay(int ticks) {
@@ -114,7 +124,11 @@ void MujocoRobot::Write(const control::TorqueCommand& command) {
   const mjModel& m = model_->mj();
   mjData& d = data_.mj();
   mj_step2(&m, &d);
-  for (int i = 1; i < substeps_; ++i) mj_step(&m, &d);
+  AccumulateAcceleration();
+  for (int i = 1; i < substeps_; ++i) {
+    mj_step(&m, &d);
+    AccumulateAcceleration();
+  }
   physics_s_ += SecondsSince(start);
 }
 
@@ -125,7 +139,17 @@ BaseState MujocoRobot::base_state() const {
   state.position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
   state.orientation_W = Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
   state.linear_velocity_W = Eigen::Map<const Eigen::Vector3d>(d.qvel);
+  state.foot_contact = {TrueFootContact(robot::Side::kLeft), TrueFootContact(robot::Side::kRight)};
   return state;
+}
+
+void MujocoRobot::Fill(estimation::StateEstimate* estimate) const {
+  const mjData& d = data_.mj();
+  estimate->position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
+  estimate->orientation_W = Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
+  estimate->linear_velocity_W = Eigen::Map<const Eigen::Vector3d>(d.qvel);
+  estimate->angular_velocity_B = Eigen::Map<const Eigen::Vector3d>(d.qvel + 3);
+  estimate->contact = {TrueFootContact(robot::Side::kLeft), TrueFootContact(robot::Side::kRight)};
 }
 
 void MujocoRobot::SetTorsoForce(const Eigen::Vector3d& force_W) {

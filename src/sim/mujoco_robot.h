@@ -11,27 +11,31 @@
 #include <random>
 #include <vector>
 
+#include "config/world_config.h"
 #include "control/robot_io.h"
+#include "estimation/state_estimator.h"
 #include "robot/robot_model.h"
 #include "sim/command_schedule.h"
+#include "sim/sensor_model.h"
 #include "sim/walk_loop.h"
 
 namespace lipwalk::sim {
 
-class MujocoRobot final : public WalkBackend, public PushTarget {
+// Its readings are what a Digit-like robot's low-level API gives (motor encoders and torques, the
+// IMU, a base estimate standing in for the robot's own), through the sensor models of
+// SetSensors(); the true state and contacts go only to the judge and the log (base_state()) and,
+// as an oracle with `estimator: truth`, to the controller (estimation::TruthSource). The
+// accelerometer is the model's `accelerometer` sensor named "torso_accelerometer", averaged over
+// the period's physics steps (an IMU's sample filter); a model without one gets the same from
+// the torso's velocity change over the period.
+class MujocoRobot final : public WalkBackend, public PushTarget, public estimation::TruthSource {
  public:
   // Throws InputError unless the model's timestep divides `control_dt_s`.
   MujocoRobot(const robot::RobotModel& model, double control_dt_s);
 
-  // Gaussian white noise on the measurement (standard deviations; all 0: exact), drawn from a
-  // std::mt19937_64 seeded with `seed` (same seed, same noise). See sim::SensorNoise.
-  struct Noise {
-    double encoder_rad = 0.0;
-    double encoder_velocity_radps = 0.0;
-    double imu_tilt_rad = 0.0;
-    double gyro_radps = 0.0;
-  };
-  void SetNoise(const Noise& noise, std::uint64_t seed);
+  // The sensor models (world.sensors), every draw from a std::mt19937_64 seeded with `seed`.
+  // Until called: exact, immediate readings (config::Sensors::Exact()).
+  void SetSensors(const config::Sensors& sensors, std::uint64_t seed);
   // Actuation latency: the torques written at tick k reach the motors (mjData::ctrl) at tick
   // k + ticks; the first `ticks` ticks apply zero torque. 0: immediate (the default).
   void SetActuationDelay(int ticks);
@@ -39,7 +43,9 @@ class MujocoRobot final : public WalkBackend, public PushTarget {
 
   const control::Measurement& Read() override;
   void Write(const control::TorqueCommand& command) override;
-  BaseState base_state() const override;  // MuJoCo's true state
+  BaseState base_state() const override;  // MuJoCo's true state and contacts
+  void Fill(estimation::StateEstimate* estimate) const override;  // the same, for the oracle
+  bool TrueFootContact(robot::Side side) const;
 
   // An external force on the torso (W), held until changed.
   void SetTorsoForce(const Eigen::Vector3d& force_W) override;
@@ -55,16 +61,19 @@ class MujocoRobot final : public WalkBackend, public PushTarget {
 
  private:
   void Measure();
-  void AddNoise();
+  void AccumulateAcceleration();
 
   const robot::RobotModel* model_;
   robot::RobotData data_;
-  control::Measurement measurement_;
+  control::Measurement exact_;  // the simulator's readings before the sensor models
+  const control::Measurement* measurement_ = &exact_;
   int substeps_;
-  Noise noise_;
-  bool noisy_ = false;
-  std::mt19937_64 noise_rng_;
-  std::normal_distribution<double> normal_{0.0, 1.0};
+  SensorModel sensors_;
+  bool sensor_model_ = false;
+  int accelerometer_address_ = -1;  // in sensordata; -1: none, from the velocity change
+  Eigen::Vector3d acceleration_sum_B_ = Eigen::Vector3d::Zero();
+  int acceleration_samples_ = 0;
+  Eigen::Vector3d previous_velocity_W_ = Eigen::Vector3d::Zero();
   int delay_ticks_ = 0;
   std::vector<control::JointVector> delay_line_;  // ring buffer of delay_ticks_ + 1 commands
   std::size_t delay_head_ = 0;

@@ -13,7 +13,7 @@ using config::CommandSegment;
 using config::Disturbance;
 using config::MeasurementFault;
 using config::Payload;
-using config::SensorNoise;
+using config::Sensors;
 using config::Terrain;
 using config::TerrainKind;
 using config::WalkConfig;

@@ -96,6 +96,39 @@ void AddPushSwingAndHeadingColumns(std::vector<LogColumn>* c) {
   }));
 }
 
+// The onboard estimate beside the truth columns (base_*): position, velocity, the feet's contact
+// (estimated and true) and the estimated vertical leg load / the robot's weight. Always the
+// onboard estimator's, whichever estimate the controller walks on.
+void AddEstimationColumns(std::vector<LogColumn>* c) {
+  c->push_back(Column("base_vz", [](const LogRow& r) { return r.tick.base.linear_velocity_W.z(); }));
+  for (int axis = 0; axis < 3; ++axis) {
+    c->push_back(Column(std::string("est_base_") + "xyz"[axis], [axis](const LogRow& r) {
+      return r.controller.estimator().onboard().position_W(axis);
+    }));
+  }
+  for (int axis = 0; axis < 3; ++axis) {
+    c->push_back(Column(std::string("est_base_v") + "xyz"[axis], [axis](const LogRow& r) {
+      return r.controller.estimator().onboard().linear_velocity_W(axis);
+    }));
+  }
+  c->push_back(Column("est_base_yaw", [](const LogRow& r) {
+    return robot::YawOf(r.controller.estimator().onboard().orientation_W.toRotationMatrix());
+  }));
+  for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
+    const int s = static_cast<int>(side);
+    const std::string name = robot::SideName(side);
+    c->push_back(Column("contact_" + name, [s](const LogRow& r) {
+      return static_cast<int>(r.controller.estimator().onboard().contact[s]);
+    }));
+    c->push_back(Column("true_contact_" + name, [s](const LogRow& r) {
+      return static_cast<int>(r.tick.base.foot_contact[s]);
+    }));
+    c->push_back(Column("load_" + name, [side](const LogRow& r) {
+      return r.controller.estimator().contact().load_fraction(side);
+    }));
+  }
+}
+
 const char* const kLegJointColumns[robot::kLegJointCount] = {
     "hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
 
@@ -128,6 +161,7 @@ std::vector<LogColumn> MakeLogColumns() {
   AddBaseAndCommandColumns(&columns);
   AddFootstepColumns(&columns);
   AddPushSwingAndHeadingColumns(&columns);
+  AddEstimationColumns(&columns);
   AddJointColumns(&columns);
   return columns;
 }

@@ -8,6 +8,7 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <vector>
 
 #include "control/robot_io.h"
@@ -22,6 +23,7 @@ struct BaseState {
   Eigen::Vector3d position_W = Eigen::Vector3d::Zero();
   Eigen::Quaterniond orientation_W = Eigen::Quaterniond::Identity();
   Eigen::Vector3d linear_velocity_W = Eigen::Vector3d::Zero();
+  std::array<bool, 2> foot_contact{true, true};  // left, right: the feet touch the ground
 };
 
 // What the loop needs of a robot: the controller's interface, and the base's state for the

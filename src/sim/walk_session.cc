@@ -56,17 +56,14 @@ WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSetti
       models_(LoadWalkModels(scenario)),
       robot_(models_.world, settings.control_period_s),
       regulator_rng_(settings.regulator.seed),
-      controller_(models_.controller, settings, regulator_rng_),
+      controller_(models_.controller, settings, regulator_rng_, &robot_),
       loop_(robot_, controller_, settings.control_period_s),
       fault_(scenario.world.measurement_fault),
       schedule_(scenario, &robot_),
       judge_(scenario, robot_.base_state(), !options.endless, settings.control_period_s),
       console_(settings.envelope, judge_, scenario.sim.duration_s, options.progress),
       total_ticks_(std::lround(scenario.sim.duration_s / robot_.control_dt_s())) {
-  const SensorNoise& noise = scenario.world.sensor_noise;
-  robot_.SetNoise(MujocoRobot::Noise{noise.encoder_rad, noise.encoder_velocity_radps,
-                                     noise.imu_tilt_rad, noise.gyro_radps},
-                  scenario.sim.seed);
+  robot_.SetSensors(scenario.world.sensors, scenario.sim.seed);
   robot_.SetActuationDelay(scenario.world.actuation_delay_ticks);
   if (!options.out_dir.empty()) {
     PrepareOutputDir(options.out_dir);

@@ -270,9 +270,14 @@ TEST(WalkConfigKeys, EachBoundedKeyIsRangeChecked) {
   for (const char* path :
        {"world.friction", "world.terrain.slope_deg", "world.terrain.height_m",
         "world.terrain.cell_m", "world.terrain.start_x_m", "world.payload.mass_kg",
-        "world.payload.com_offset_m", "world.sensor_noise.encoder_rad",
-        "world.sensor_noise.encoder_velocity_radps", "world.sensor_noise.imu_tilt_rad",
-        "world.sensor_noise.gyro_radps", "world.actuation_delay_ticks",
+        "world.payload.com_offset_m", "world.sensors.encoder_resolution_rad",
+        "world.sensors.encoder_noise_rad", "world.sensors.joint_velocity_filter_s",
+        "world.sensors.joint_velocity_noise_radps", "world.sensors.torque_noise_Nm",
+        "world.sensors.imu_tilt_noise_rad", "world.sensors.imu_yaw_drift_radps",
+        "world.sensors.gyro_noise_radps", "world.sensors.gyro_bias_walk_radps_per_sqrt_s",
+        "world.sensors.accelerometer_noise_mps2", "world.sensors.accelerometer_bias_mps2",
+        "world.sensors.latency_ticks", "world.sensors.robot_estimate.velocity_noise_mps",
+        "world.sensors.robot_estimate.velocity_bias_mps", "world.actuation_delay_ticks",
         "world.measurement_fault.t_s", "world.measurement_fault.ticks"}) {
     EXPECT_EQ(world_keys.count(path), 1u) << path;
   }
@@ -405,8 +410,8 @@ const BadInput kBadInputs[] = {
      "world: {payload: {com_offset_m: [0, 0]}}\n",
      {"world.payload.com_offset_m: expected a list of 3 numbers, got a list of 2"}},
     {"NegativeNoise",
-     "world:\n  sensor_noise: {gyro_radps: -0.1}\n",
-     {"bad.yaml:2:", "world.sensor_noise.gyro_radps: -0.1 is out of range [0, 1]"}},
+     "world:\n  sensors: {gyro_noise_radps: -0.1}\n",
+     {"bad.yaml:2:", "world.sensors.gyro_noise_radps: -0.1 is out of range [0, 1]"}},
     {"DelayNotAnInteger",
      "world: {actuation_delay_ticks: 1.5}\n",
      {"world.actuation_delay_ticks: "}},

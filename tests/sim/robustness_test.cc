@@ -77,7 +77,10 @@ TEST(RobustnessTest, PayloadChangesTheWorldOnly) {
 
 TEST(RobustnessTest, SensorNoiseIsSeeded) {
   WalkConfig scenario = Walk(0.1, 2.5);
-  scenario.world.sensor_noise = SensorNoise{1e-3, 1e-2, 5e-3, 1e-2};
+  scenario.world.sensors.encoder_noise_rad = 1e-3;
+  scenario.world.sensors.joint_velocity_noise_radps = 1e-2;
+  scenario.world.sensors.imu_tilt_noise_rad = 5e-3;
+  scenario.world.sensors.gyro_noise_radps = 1e-2;
   const std::filesystem::path a = TempDir("noise_a"), b = TempDir("noise_b"),
                               c = TempDir("noise_c");
   RunOptions options;
@@ -242,8 +245,8 @@ TEST(RobustnessTest, AConfigWithAWorldSectionWalks) {
       "  friction: 0.8\n"
       "  terrain: {kind: step, height_m: -0.01, start_x_m: 0.5}\n"
       "  payload: {mass_kg: 2.0, com_offset_m: [0.01, 0, 0]}\n"
-      "  sensor_noise: {encoder_rad: 1e-4, encoder_velocity_radps: 1e-3, imu_tilt_rad: 1e-4, "
-      "gyro_radps: 1e-3}\n"
+      "  sensors: {encoder_noise_rad: 1e-4, joint_velocity_noise_radps: 1e-3, "
+      "imu_tilt_noise_rad: 1e-4, gyro_noise_radps: 1e-3, latency_ticks: 2}\n"
       "  actuation_delay_ticks: 1\n";
   const WalkConfig config = config::ParseWalkConfig(yaml, "world.yaml");
   EXPECT_EQ(config.world.terrain.kind, TerrainKind::kStep);
