@@ -313,6 +313,10 @@ std::string ToString(control::ReferenceIntegration integration) {
   return schema::NameOf(control::ReferenceIntegrationNames(), integration);
 }
 
+std::string ToString(estimation::EstimatorKind kind) {
+  return schema::NameOf(estimation::EstimatorKindNames(), kind);
+}
+
 #define LIPWALK_CONFIG_EQUALITY(T)                                              \
   bool operator==(const T& a, const T& b) { return schema::EqualStruct(a, b); } \
   bool operator!=(const T& a, const T& b) { return !schema::EqualStruct(a, b); }

@@ -103,6 +103,7 @@ CommandSegment CommandAt(const std::vector<CommandSegment>& schedule, double t_s
 // Names as written in the YAML file.
 std::string ToString(control::VelocitySource source);
 std::string ToString(control::ReferenceIntegration integration);
+std::string ToString(estimation::EstimatorKind kind);
 
 // Field-by-field equality, exact for numbers (a configuration round-trips bit for bit).
 bool operator==(const SimConfig& a, const SimConfig& b);

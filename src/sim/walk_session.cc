@@ -61,6 +61,7 @@ WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSetti
       fault_(scenario.world.measurement_fault),
       schedule_(scenario, &robot_),
       judge_(scenario, robot_.base_state(), !options.endless, settings.control_period_s),
+      estimation_score_(robot_.base_state()),
       console_(settings.envelope, judge_, scenario.sim.duration_s, options.progress),
       total_ticks_(std::lround(scenario.sim.duration_s / robot_.control_dt_s())) {
   robot_.SetSensors(scenario.world.sensors, scenario.sim.seed);
@@ -77,6 +78,7 @@ WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSetti
   loop_.Add(&fault_);
   loop_.Add(&schedule_);
   loop_.Add(&judge_);
+  loop_.Add(&estimation_score_);
   if (log_) loop_.Add(log_.get());
   if (hook_) loop_.Add(hook_.get());
   loop_.Add(&console_);
@@ -96,6 +98,8 @@ WalkSummary WalkSession::Finish() {
   summary.steps = controller_.telemetry().steps;
   summary.stopped = controller_.stopped();
   summary.counters = controller_.telemetry();
+  summary.estimator = config::ToString(settings_.estimator);
+  summary.estimation = estimation_score_.Result();
   summary.wall_time_s = std::chrono::duration<double>(Clock::now() - wall_start_).count();
   const double wall_s = std::max(summary.wall_time_s, 1e-9);
   summary.realtime_factor = summary.duration_s / wall_s;

@@ -1,7 +1,7 @@
 #pragma once
 // One walk in simulation, a tick at a time: the scenario's world in MuJoCo (MujocoRobot), the
 // walking controller, and the closed loop (WalkLoop) with its parts in this order: the fault
-// injector and the command schedule before the step; the judge, the log, the caller's hook and
+// injector and the command schedule before the step; the judge, the estimation score, the log, the caller's hook and
 // the console messages after it. RunWalk is `while (!done()) Tick(); Finish();`; the viewer and
 // the video drive the same session.
 
@@ -15,6 +15,7 @@
 #include "control/walking_controller.h"
 #include "sim/command_schedule.h"
 #include "sim/console_messages.h"
+#include "sim/estimation_score.h"
 #include "sim/measurement_fault.h"
 #include "sim/mujoco_robot.h"
 #include "sim/scenario.h"
@@ -79,6 +80,7 @@ class WalkSession {
   MeasurementFaultInjector fault_;
   CommandSchedule schedule_;
   WalkJudge judge_;
+  EstimationScore estimation_score_;
   std::unique_ptr<WalkLog> log_;    // with out_dir
   std::unique_ptr<TickHook> hook_;  // with options.on_tick
   ConsoleMessages console_;

@@ -26,6 +26,14 @@ nlohmann::json SegmentJson(const SegmentResult& s) {
   return json;
 }
 
+nlohmann::json TimingJson(const ContactTiming& t) {
+  return {{"events", t.events},
+          {"matched", t.matched},
+          {"mean_error_ms", t.mean_error_ms},
+          {"mean_abs_error_ms", t.mean_abs_error_ms},
+          {"worst_abs_error_ms", t.worst_abs_error_ms}};
+}
+
 }  // namespace
 
 std::string SummaryJson(const WalkSummary& summary) {
@@ -59,6 +67,18 @@ std::string SummaryJson(const WalkSummary& summary) {
                     {"command_clamps", c.command_clamps},
                     {"tick_overruns", summary.tick_overruns},
                     {"max_tick_ms", 1e3 * summary.max_tick_s}};
+  const EstimationResult& e = summary.estimation;
+  json["estimation"] = {{"estimator", summary.estimator},
+                        {"samples", e.samples},
+                        {"velocity_rmse_mps", e.velocity_rmse_mps},
+                        {"horizontal_velocity_rmse_mps", e.horizontal_velocity_rmse_mps},
+                        {"used_velocity_rmse_mps", e.used_velocity_rmse_mps},
+                        {"position_drift_m", e.position_drift_m},
+                        {"max_position_drift_m", e.max_position_drift_m},
+                        {"vertical_drift_m", e.vertical_drift_m},
+                        {"distance_walked_m", e.distance_walked_m},
+                        {"touchdown", TimingJson(e.touchdown)},
+                        {"liftoff", TimingJson(e.liftoff)}};
   return json.dump(2);
 }
 

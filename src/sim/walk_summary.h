@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "control/walking_controller.h"
+#include "sim/estimation_score.h"
 
 namespace lipwalk::sim {
 
@@ -55,6 +56,8 @@ struct WalkSummary {
   bool fault_stop = false;
   double fault_time_s = -1.0;
   control::ControllerTelemetry counters;  // the safety counters at the end
+  std::string estimator;                  // what the controller walked on (truth, onboard, robot)
+  EstimationResult estimation;            // the onboard estimator against the truth
 };
 
 // The summary as written to summary.json.
