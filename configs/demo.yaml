@@ -11,8 +11,11 @@
 #     - {t_s: 20.0, force_N: [0.0, 50.0, 0.0], duration_s: 0.1}
 #
 # The world: section is what the simulated world has that the controller's model does not
-# (friction, terrain, a payload, sensor noise, actuation latency, a measurement fault); its
-# defaults are the world as modelled. Terrains other than flat need sim.model:
+# (friction, terrain, a payload, the robot's sensor models, actuation latency, a measurement
+# fault); its defaults are the world as modelled, seen through Digit-like sensors (quantized
+# encoders, a noisy and biased IMU, 1 ms latency: docs/estimation.md). The controller walks on
+# `estimator:` (onboard: its own state estimate from those sensors). Terrains other than flat
+# need sim.model:
 # models/scene_terrain.xml, e.g.
 #   world:
 #     terrain: {kind: slope, slope_deg: 10.0, start_x_m: 1.0}      # + uphill along +x
@@ -35,7 +38,21 @@ world:                              # the simulated world's departures from the 
   friction: 1                       # ground sliding friction coefficient; [0.05, 3]
   terrain: {kind: flat, slope_deg: 0, height_m: 0.02, cell_m: 0.1, start_x_m: 1}  # the ground
   payload: {mass_kg: 0, com_offset_m: [0, 0, 0]}  # payload on the torso (world only)
-  sensor_noise: {encoder_rad: 0, encoder_velocity_radps: 0, imu_tilt_rad: 0, gyro_radps: 0}  # Gaussian noise per tick, seeded by sim.seed
+  sensors:                          # the robot's sensor models, seeded by sim.seed
+    encoder_resolution_rad: 2.396844980841822e-05  # joint encoder quantum (2 pi / 2^18: an 18-bit absolute encoder); 0: exact; [0, 0.1]
+    encoder_noise_rad: 0            # joint position white noise, std; [0, 0.1]
+    joint_velocity: differentiated  # joint rates: differentiated encoders, or the simulator's exact rates; one of differentiated | exact
+    joint_velocity_filter_s: 0.001  # low-pass time constant on the differentiated encoders; [0, 0.1]
+    joint_velocity_noise_radps: 0   # joint velocity white noise, std; [0, 1]
+    torque_noise_Nm: 0.5            # white noise on the drives' reported torque, std; [0, 50]
+    imu_tilt_noise_rad: 0.001       # IMU orientation roll / pitch white noise, std; [0, 0.1]
+    imu_yaw_drift_radps: 5e-05      # IMU orientation heading drift rate; [0, 0.1]
+    gyro_noise_radps: 0.002         # gyro white noise, std, each axis; [0, 1]
+    gyro_bias_walk_radps_per_sqrt_s: 2e-05  # gyro bias random walk; [0, 0.1]
+    accelerometer_noise_mps2: 0.05  # accelerometer white noise, std, each axis; [0, 10]
+    accelerometer_bias_mps2: 0.05   # std of the accelerometer's constant bias per axis; [0, 10]
+    latency_ticks: 1                # every reading is this many control ticks old; integer in [0, 20]
+    robot_estimate: {velocity_noise_mps: 0.02, velocity_bias_mps: 0.01}  # error of the robot's own base estimate (estimator: robot)
   actuation_delay_ticks: 0          # torques reach the motors this many control ticks late; integer in [0, 20]
   measurement_fault: {t_s: 0, ticks: 0}  # invalid measurements from t_s on
 control_period_s: 0.001             # control tick: controller, IK and backend; [5e-04, 0.01]
@@ -107,3 +124,14 @@ pd:                                 # joint reference and PD: kp [0, 5000] Nm/ra
   feedforward_acceleration_filter_s: 0.01  # low-pass time constant of the desired joint acceleration; [0, 1]
   feedforward_scale: 1              # factor on the feed-forward torque; [0, 2]
   damping_mode_kd_Nms_per_rad: 20   # joint damping after a fall or a fault; [0, 500]
+estimator: onboard                  # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot
+estimation:                         # the onboard state estimator
+  contact_on_load_fraction: 0.4     # contact starts above this vertical leg load, x weight; [0.01, 1]
+  contact_off_load_fraction: 0.2    # contact ends below this vertical leg load, x weight; [0, 1]
+  joint_acceleration_filter_s: 0.005  # low pass on the differentiated joint rates (contact estimate); [0, 0.1]
+  accelerometer_noise_mps2_per_sqrt_hz: 0.02  # filter's process noise: accelerometer white noise density; [1e-05, 10]
+  accelerometer_bias_walk_mps2_per_sqrt_s: 0.002  # filter's accelerometer bias random walk; [0, 1]
+  accelerometer_bias_initial_mps2: 0.2  # filter's prior std of the accelerometer bias; [0, 10]
+  leg_odometry_noise_mps: 0.05      # filter's leg odometry velocity noise, std; [1e-04, 10]
+  foot_half_length_m: 0.1           # odometry noise += the foot's tilting rate x this; [0, 0.5]
+  odometry_settle_s: 0.01           # a foot's odometry is used this long after its touchdown; [0, 0.2]

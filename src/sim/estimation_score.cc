@@ -64,9 +64,14 @@ void Summarize(const std::vector<double>& errors, ContactTiming* timing) {
 
 }  // namespace
 
-EstimationScore::EstimationScore(const BaseState& initial) {
+EstimationScore::EstimationScore(const BaseState& initial, double duration_s) {
   truth_[0] = initial;
   truth_count_ = 1;
+  const auto capacity = static_cast<std::size_t>(kEdgesPerSecond * std::max(duration_s, 1.0));
+  for (int s = 0; s < 2; ++s) {
+    true_edges_[s].reserve(capacity);
+    estimated_edges_[s].reserve(capacity);
+  }
 }
 
 const BaseState* EstimationScore::TruthAt(double time_s) const {
@@ -90,6 +95,11 @@ void EstimationScore::AfterTick(const TickContext& tick) {
     horizontal_sq_sum_ += velocity_error.head<2>().squaredNorm();
     used_sq_sum_ +=
         (estimator.used().linear_velocity_W - truth->linear_velocity_W).squaredNorm();
+    if (estimator.odometry_feet() > 0) {
+      odometry_sq_sum_ +=
+          (estimator.odometry_velocity_W() - truth->linear_velocity_W).squaredNorm();
+      ++odometry_samples_;
+    }
     const Eigen::Vector3d error_W = estimate.position_W - truth->position_W;
     if (samples_ == 0) offset_W_ = error_W;
     last_error_W_ = error_W - offset_W_;
@@ -119,6 +129,9 @@ EstimationResult EstimationScore::Result() const {
     r.velocity_rmse_mps = std::sqrt(velocity_sq_sum_ / samples_);
     r.horizontal_velocity_rmse_mps = std::sqrt(horizontal_sq_sum_ / samples_);
     r.used_velocity_rmse_mps = std::sqrt(used_sq_sum_ / samples_);
+  }
+  if (odometry_samples_ > 0) {
+    r.odometry_velocity_rmse_mps = std::sqrt(odometry_sq_sum_ / odometry_samples_);
   }
   r.position_drift_m = last_error_W_.head<2>().norm();
   r.max_position_drift_m = max_drift_m_;

@@ -33,6 +33,8 @@ struct EstimationResult {
   double velocity_rmse_mps = 0.0;             // 3D, onboard estimate
   double horizontal_velocity_rmse_mps = 0.0;  // x, y
   double used_velocity_rmse_mps = 0.0;        // the estimate the controller walked on
+  // The stance legs' raw odometry (before the filter), over the ticks it had a foot.
+  double odometry_velocity_rmse_mps = 0.0;
   double position_drift_m = 0.0;              // horizontal error at the end
   double max_position_drift_m = 0.0;          // its largest over the run
   double vertical_drift_m = 0.0;              // at the end
@@ -43,7 +45,10 @@ struct EstimationResult {
 
 class EstimationScore final : public LoopPart {
  public:
-  explicit EstimationScore(const BaseState& initial);
+  // Room for kEdgesPerSecond contact edges per foot over `duration_s` is reserved up front, so
+  // that a walk's ticks do not allocate.
+  static constexpr double kEdgesPerSecond = 50.0;
+  EstimationScore(const BaseState& initial, double duration_s);
   void AfterTick(const TickContext& tick) override;
   EstimationResult Result() const;
 
@@ -55,6 +60,8 @@ class EstimationScore final : public LoopPart {
   double velocity_sq_sum_ = 0.0;
   double horizontal_sq_sum_ = 0.0;
   double used_sq_sum_ = 0.0;
+  double odometry_sq_sum_ = 0.0;
+  long odometry_samples_ = 0;
   long samples_ = 0;
   Eigen::Vector3d offset_W_ = Eigen::Vector3d::Zero();  // estimate - truth at the first sample
   Eigen::Vector3d last_error_W_ = Eigen::Vector3d::Zero();

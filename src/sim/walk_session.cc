@@ -61,7 +61,7 @@ WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSetti
       fault_(scenario.world.measurement_fault),
       schedule_(scenario, &robot_),
       judge_(scenario, robot_.base_state(), !options.endless, settings.control_period_s),
-      estimation_score_(robot_.base_state()),
+      estimation_score_(robot_.base_state(), scenario.sim.duration_s),
       console_(settings.envelope, judge_, scenario.sim.duration_s, options.progress),
       total_ticks_(std::lround(scenario.sim.duration_s / robot_.control_dt_s())) {
   robot_.SetSensors(scenario.world.sensors, scenario.sim.seed);

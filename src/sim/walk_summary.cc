@@ -73,6 +73,7 @@ std::string SummaryJson(const WalkSummary& summary) {
                         {"velocity_rmse_mps", e.velocity_rmse_mps},
                         {"horizontal_velocity_rmse_mps", e.horizontal_velocity_rmse_mps},
                         {"used_velocity_rmse_mps", e.used_velocity_rmse_mps},
+                        {"odometry_velocity_rmse_mps", e.odometry_velocity_rmse_mps},
                         {"position_drift_m", e.position_drift_m},
                         {"max_position_drift_m", e.max_position_drift_m},
                         {"vertical_drift_m", e.vertical_drift_m},
