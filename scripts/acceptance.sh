@@ -2,6 +2,7 @@
 # The long acceptance runs of the walking controller (minutes of simulated walking each), checked
 # from each run's log.csv by scripts/check_run.py, not from what the controller reports.
 # Usage: scripts/acceptance.sh [OUT_DIR]   (builds first; about 15-25 minutes on one core)
+# LIPWALK_WALK_ARGS: extra arguments for every walk, e.g. "--set estimator=truth".
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 out=${1:-$here/out/acceptance}
@@ -11,7 +12,9 @@ status=0
 run() {  # name, config, checks...
   local name=$1 config=$2; shift 2
   echo "== $name"
-  "$bin" walk --config "$here/configs/$config" --out "$out/$name" --quiet >/dev/null || true
+  # shellcheck disable=SC2086  # the extra arguments are split on purpose
+  "$bin" walk --config "$here/configs/$config" --out "$out/$name" --quiet ${LIPWALK_WALK_ARGS:-} \
+    >/dev/null || true
   python3 "$here/scripts/check_run.py" "$out/$name" "$@" || status=1
 }
 run paper-velocity paper-velocity.yaml --segment-vx 0.05

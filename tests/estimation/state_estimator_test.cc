@@ -9,7 +9,9 @@
 
 #include <cmath>
 #include <random>
+#include <vector>
 
+#include "common/error.h"
 #include "estimation_testing.h"
 
 #include "../common/heap_counter.h"
@@ -173,14 +175,14 @@ TEST(StateEstimatorTest, TruthNeedsAnOracleAndRobotNeedsItsEstimate) {
 TEST(StateEstimatorTest, AnUpdateAllocatesNothing) {
   FeetPinnedReplay replay;
   StateEstimator estimator(Model(), EstimatorKind::kOnboard, EstimatorSettings{}, nullptr);
-  control::Measurement m = replay.At(0.0, AtRest(replay));
-  estimator.Update(m);
-  const long before = test_support::HeapAllocations();
-  for (int k = 1; k < 100; ++k) {
-    m.time_s = k * kDt;
-    m.joint_torque_Nm *= 0.99;  // the load falls: contact switches off on the way
-    estimator.Update(m);
+  // The load falls to none: contact switches off on the way.
+  std::vector<control::Measurement> measurements;
+  for (int k = 0; k < 100; ++k) {
+    measurements.push_back(replay.At(k * kDt, AtRest(replay), 0.5 * (1.0 - k / 99.0)));
   }
+  estimator.Update(measurements[0]);
+  const long before = test_support::HeapAllocations();
+  for (int k = 1; k < 100; ++k) estimator.Update(measurements[k]);
   EXPECT_EQ(test_support::HeapAllocations() - before, 0);
   EXPECT_FALSE(estimator.onboard().contact[0]);
 }

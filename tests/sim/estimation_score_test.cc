@@ -27,7 +27,7 @@ TEST(EstimationScoreTest, OnAShortWalkTheOnboardEstimateTracksTheTruth) {
   // Each true touchdown found, late or early by less than the window the gait waits for it:
   // contact ends a step from touchdown_min_phase T on.
   const double window_ms = 1e3 * (1.0 - settings.gait.touchdown_min_phase) * settings.gait.step_time_s;
-  EXPECT_GT(e.touchdown.events, 2 * static_cast<int>(4.0 / settings.gait.step_time_s) - 2);
+  EXPECT_GE(e.touchdown.events, summary.steps - 1);  // one touchdown a step
   EXPECT_EQ(e.touchdown.matched, e.touchdown.events);
   EXPECT_LT(e.touchdown.worst_abs_error_ms, window_ms);
   EXPECT_EQ(e.liftoff.matched, e.liftoff.events);
