@@ -113,8 +113,8 @@ void Sensors::Describe(Fields& f) {
            "IMU orientation heading drift rate");
   f.Number("gyro_noise_radps", &S::gyro_noise_radps, Closed(0.0, 1.0),
            "gyro white noise, std, each axis");
-  f.Number("gyro_bias_walk_radps_per_sqrt_s", &S::gyro_bias_walk_radps_per_sqrt_s,
-           Closed(0.0, 0.1), "gyro bias random walk");
+  f.Number("gyro_bias_walk_radps_per_sqrt_s", &S::gyro_bias_walk_radps_per_sqrt_s, Closed(0.0, 0.1),
+           "gyro bias random walk");
   f.Number("accelerometer_noise_mps2", &S::accelerometer_noise_mps2, Closed(0.0, 10.0),
            "accelerometer white noise, std, each axis");
   f.Number("accelerometer_bias_mps2", &S::accelerometer_bias_mps2, Closed(0.0, 10.0),

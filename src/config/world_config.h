@@ -87,10 +87,10 @@ struct Sensors {
   JointVelocitySource joint_velocity = JointVelocitySource::kDifferentiated;
   double joint_velocity_filter_s = 0.001;  // first-order low pass on the differences
   double joint_velocity_noise_radps = 0.0;
-  double torque_noise_Nm = 0.5;        // on the drives' reported torque
-  double imu_tilt_noise_rad = 0.001;   // roll / pitch of the IMU's orientation, white, std
-  double imu_yaw_drift_radps = 5e-5;   // the IMU's heading drifts at this rate
-  double gyro_noise_radps = 0.002;     // white, std, each axis
+  double torque_noise_Nm = 0.5;       // on the drives' reported torque
+  double imu_tilt_noise_rad = 0.001;  // roll / pitch of the IMU's orientation, white, std
+  double imu_yaw_drift_radps = 5e-5;  // the IMU's heading drifts at this rate
+  double gyro_noise_radps = 0.002;    // white, std, each axis
   double gyro_bias_walk_radps_per_sqrt_s = 2e-5;
   double accelerometer_noise_mps2 = 0.05;  // white, std, each axis
   double accelerometer_bias_mps2 = 0.05;   // constant per axis, drawn with this std

@@ -33,7 +33,9 @@ class ContactEstimator {
 
   bool contact(robot::Side side) const { return contact_[static_cast<int>(side)]; }
   // Ground force on the foot (on the robot, W), and its vertical part / the robot's weight.
-  const Eigen::Vector3d& force_W(robot::Side side) const { return force_W_[static_cast<int>(side)]; }
+  const Eigen::Vector3d& force_W(robot::Side side) const {
+    return force_W_[static_cast<int>(side)];
+  }
   double load_fraction(robot::Side side) const {
     return force_W_[static_cast<int>(side)].z() / weight_N_;
   }

@@ -43,8 +43,9 @@ void StateEstimator::Initialize(const control::Measurement& m, const Eigen::Matr
     qpos_(model_->actuated(a).qpos_address) = m.joint_position_rad(a);
   }
   kinematics_.Update(qpos_, qvel_);
-  const double foot_z = 0.5 * (kinematics_.site_pose(model_->sole_site(robot::Side::kLeft)).position_W.z() +
-                               kinematics_.site_pose(model_->sole_site(robot::Side::kRight)).position_W.z());
+  const double foot_z =
+      0.5 * (kinematics_.site_pose(model_->sole_site(robot::Side::kLeft)).position_W.z() +
+             kinematics_.site_pose(model_->sole_site(robot::Side::kRight)).position_W.z());
   onboard_.position_W = Eigen::Vector3d(0.0, 0.0, -foot_z);
   if (m.base_estimate_valid) onboard_.position_W.head<2>() = m.base_position_W.head<2>();
   filter_.Reset(Eigen::Vector3d::Zero());

@@ -4,8 +4,7 @@
 
 namespace lipwalk::estimation {
 
-VelocityFilter::VelocityFilter(const EstimatorSettings& settings,
-                               const Eigen::Vector3d& gravity_W)
+VelocityFilter::VelocityFilter(const EstimatorSettings& settings, const Eigen::Vector3d& gravity_W)
     : settings_(settings), gravity_W_(gravity_W) {
   Reset(Eigen::Vector3d::Zero());
 }

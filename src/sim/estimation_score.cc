@@ -93,8 +93,7 @@ void EstimationScore::AfterTick(const TickContext& tick) {
     const Eigen::Vector3d velocity_error = estimate.linear_velocity_W - truth->linear_velocity_W;
     velocity_sq_sum_ += velocity_error.squaredNorm();
     horizontal_sq_sum_ += velocity_error.head<2>().squaredNorm();
-    used_sq_sum_ +=
-        (estimator.used().linear_velocity_W - truth->linear_velocity_W).squaredNorm();
+    used_sq_sum_ += (estimator.used().linear_velocity_W - truth->linear_velocity_W).squaredNorm();
     if (estimator.odometry_feet() > 0) {
       odometry_sq_sum_ +=
           (estimator.odometry_velocity_W() - truth->linear_velocity_W).squaredNorm();

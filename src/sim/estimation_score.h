@@ -21,9 +21,9 @@ inline constexpr double kContactGapS = 0.02;
 inline constexpr double kContactMatchS = 0.1;
 
 struct ContactTiming {
-  int events = 0;   // true events
-  int matched = 0;  // with an estimated event within kContactMatchS
-  double mean_error_ms = 0.0;        // mean of the signed error, estimate - truth
+  int events = 0;              // true events
+  int matched = 0;             // with an estimated event within kContactMatchS
+  double mean_error_ms = 0.0;  // mean of the signed error, estimate - truth
   double mean_abs_error_ms = 0.0;
   double worst_abs_error_ms = 0.0;
 };
@@ -35,10 +35,10 @@ struct EstimationResult {
   double used_velocity_rmse_mps = 0.0;        // the estimate the controller walked on
   // The stance legs' raw odometry (before the filter), over the ticks it had a foot.
   double odometry_velocity_rmse_mps = 0.0;
-  double position_drift_m = 0.0;              // horizontal error at the end
-  double max_position_drift_m = 0.0;          // its largest over the run
-  double vertical_drift_m = 0.0;              // at the end
-  double distance_walked_m = 0.0;             // the true path's horizontal length
+  double position_drift_m = 0.0;      // horizontal error at the end
+  double max_position_drift_m = 0.0;  // its largest over the run
+  double vertical_drift_m = 0.0;      // at the end
+  double distance_walked_m = 0.0;     // the true path's horizontal length
   ContactTiming touchdown;
   ContactTiming liftoff;
 };

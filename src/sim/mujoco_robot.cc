@@ -19,9 +19,7 @@ double SecondsSince(Clock::time_point start) {
 }  // namespace
 
 MujocoRobot::MujocoRobot(const robot::RobotModel& model, double control_dt_s)
-    : model_(&model),
-      data_(model),
-      sensors_(config::Sensors::Exact(), control_dt_s, 0) {
+    : model_(&model), data_(model), sensors_(config::Sensors::Exact(), control_dt_s, 0) {
   const double timestep = model.mj().opt.timestep;
   substeps_ = static_cast<int>(std::lround(control_dt_s / timestep));
   if (substeps_ < 1 || std::abs(substeps_ * timestep - control_dt_s) > 1e-9) {
@@ -65,10 +63,9 @@ void MujocoRobot::Measure() {
     out.imu_linear_acceleration_B = acceleration_sum_B_ / acceleration_samples_;
   } else {
     // No physics step yet, or no accelerometer: the torso's velocity change over the period.
-    const Eigen::Vector3d a_W = d.time > 0.0
-                                    ? Eigen::Vector3d((velocity_W - previous_velocity_W_) /
-                                                      control_dt_s())
-                                    : Eigen::Vector3d::Zero();
+    const Eigen::Vector3d a_W =
+        d.time > 0.0 ? Eigen::Vector3d((velocity_W - previous_velocity_W_) / control_dt_s())
+                     : Eigen::Vector3d::Zero();
     out.imu_linear_acceleration_B = out.imu_orientation_W.conjugate() * (a_W - gravity_W);
   }
   previous_velocity_W_ = velocity_W;
@@ -83,8 +80,8 @@ void MujocoRobot::Measure() {
 void MujocoRobot::AccumulateAcceleration() {
   // After a physics step: its accelerometer reading (computed at the step's start state).
   if (accelerometer_address_ < 0) return;
-  acceleration_sum_B_ += Eigen::Map<const Eigen::Vector3d>(data_.mj().sensordata +
-                                                           accelerometer_address_);
+  acceleration_sum_B_ +=
+      Eigen::Map<const Eigen::Vector3d>(data_.mj().sensordata + accelerometer_address_);
   ++acceleration_samples_;
 }
 

@@ -35,8 +35,8 @@ void SensorModel::Corrupt(const control::Measurement& exact, control::Measuremen
     if (first_) previous_position_rad_ = out->joint_position_rad;
     const double alpha = dt_s_ / (dt_s_ + s.joint_velocity_filter_s);
     velocity_filtered_radps_ +=
-        alpha * ((out->joint_position_rad - previous_position_rad_) / dt_s_ -
-                 velocity_filtered_radps_);
+        alpha *
+        ((out->joint_position_rad - previous_position_rad_) / dt_s_ - velocity_filtered_radps_);
     previous_position_rad_ = out->joint_position_rad;
     out->joint_velocity_radps = velocity_filtered_radps_;
   }

@@ -100,7 +100,8 @@ void AddPushSwingAndHeadingColumns(std::vector<LogColumn>* c) {
 // (estimated and true) and the estimated vertical leg load / the robot's weight. Always the
 // onboard estimator's, whichever estimate the controller walks on.
 void AddEstimationColumns(std::vector<LogColumn>* c) {
-  c->push_back(Column("base_vz", [](const LogRow& r) { return r.tick.base.linear_velocity_W.z(); }));
+  c->push_back(
+      Column("base_vz", [](const LogRow& r) { return r.tick.base.linear_velocity_W.z(); }));
   for (int axis = 0; axis < 3; ++axis) {
     c->push_back(Column(std::string("est_base_") + "xyz"[axis], [axis](const LogRow& r) {
       return r.controller.estimator().onboard().position_W(axis);

@@ -1,9 +1,9 @@
 #pragma once
 // One walk in simulation, a tick at a time: the scenario's world in MuJoCo (MujocoRobot), the
 // walking controller, and the closed loop (WalkLoop) with its parts in this order: the fault
-// injector and the command schedule before the step; the judge, the estimation score, the log, the caller's hook and
-// the console messages after it. RunWalk is `while (!done()) Tick(); Finish();`; the viewer and
-// the video drive the same session.
+// injector and the command schedule before the step; the judge, the estimation score, the log, the
+// caller's hook and the console messages after it. RunWalk is `while (!done()) Tick(); Finish();`;
+// the viewer and the video drive the same session.
 
 #include <functional>
 #include <memory>

@@ -103,7 +103,8 @@ class FeetPinnedReplay {
  private:
   control::JointVector Joints() const {
     control::JointVector q;
-    for (int a = 0; a < control::kActuatorCount; ++a) q(a) = qpos_(model_->actuated(a).qpos_address);
+    for (int a = 0; a < control::kActuatorCount; ++a)
+      q(a) = qpos_(model_->actuated(a).qpos_address);
     return q;
   }
 

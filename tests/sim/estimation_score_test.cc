@@ -26,7 +26,8 @@ TEST(EstimationScoreTest, OnAShortWalkTheOnboardEstimateTracksTheTruth) {
   EXPECT_LT(e.velocity_rmse_mps, e.odometry_velocity_rmse_mps) << "the filter helps";
   // Each true touchdown found, late or early by less than the window the gait waits for it:
   // contact ends a step from touchdown_min_phase T on.
-  const double window_ms = 1e3 * (1.0 - settings.gait.touchdown_min_phase) * settings.gait.step_time_s;
+  const double window_ms =
+      1e3 * (1.0 - settings.gait.touchdown_min_phase) * settings.gait.step_time_s;
   EXPECT_GE(e.touchdown.events, summary.steps - 1);  // one touchdown a step
   EXPECT_EQ(e.touchdown.matched, e.touchdown.events);
   EXPECT_LT(e.touchdown.worst_abs_error_ms, window_ms);
