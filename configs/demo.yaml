@@ -124,7 +124,7 @@ pd:                                 # joint reference and PD: kp [0, 5000] Nm/ra
   feedforward_acceleration_filter_s: 0.01  # low-pass time constant of the desired joint acceleration; [0, 1]
   feedforward_scale: 1              # factor on the feed-forward torque; [0, 2]
   damping_mode_kd_Nms_per_rad: 20   # joint damping after a fall or a fault; [0, 500]
-estimator: onboard                  # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot
+estimator: truth                    # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot
 estimation:                         # the onboard state estimator
   contact_on_load_fraction: 0.4     # contact starts above this vertical leg load, x weight; [0.01, 1]
   contact_off_load_fraction: 0.2    # contact ends below this vertical leg load, x weight; [0, 1]

@@ -240,7 +240,8 @@ struct WalkingSettings {
   adaptation::RegulatorConfig regulator = WalkingRegulatorDefaults();
   ik::IkSettings ik;
   PdSettings pd;
-  estimation::EstimatorKind estimator = estimation::EstimatorKind::kOnboard;
+  // truth until the onboard estimate passes every acceptance run (docs/estimation.md).
+  estimation::EstimatorKind estimator = estimation::EstimatorKind::kTruth;
   estimation::EstimatorSettings estimation;
 
   template <class Fields>

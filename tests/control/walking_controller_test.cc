@@ -24,9 +24,16 @@ using testing::StandingMeasurement;
 
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
+// Without a simulator there is no truth: the controller estimates on board.
+WalkingSettings Onboard() {
+  WalkingSettings settings;
+  settings.estimator = estimation::EstimatorKind::kOnboard;
+  return settings;
+}
+
 TEST(WalkingControllerTest, AnInvalidMeasurementHoldsTheLastTorquesAndIsCounted) {
   std::mt19937_64 rng(7);
-  WalkingController controller(Model(), WalkingSettings{}, rng);
+  WalkingController controller(Model(), Onboard(), rng);
   Measurement m = StandingMeasurement();
   TorqueCommand last;
   for (int tick = 0; tick < 50; ++tick) {
@@ -48,7 +55,7 @@ TEST(WalkingControllerTest, AnInvalidMeasurementHoldsTheLastTorquesAndIsCounted)
 
 TEST(WalkingControllerTest, AMeasurementThatIsNotNewerIsInvalid) {
   std::mt19937_64 rng(7);
-  WalkingController controller(Model(), WalkingSettings{}, rng);
+  WalkingController controller(Model(), Onboard(), rng);
   Measurement m = StandingMeasurement(1.0);
   const TorqueCommand first = controller.Step(m, WalkCommand{});
   // The same time again (a stale sample), then an older one: held, counted.
@@ -63,7 +70,7 @@ TEST(WalkingControllerTest, AMeasurementThatIsNotNewerIsInvalid) {
 
 TEST(WalkingControllerTest, ARunOfInvalidMeasurementsEndsInDamping) {
   std::mt19937_64 rng(7);
-  const WalkingSettings settings;
+  const WalkingSettings settings = Onboard();
   WalkingController controller(Model(), settings, rng);
   Measurement m = StandingMeasurement();
   controller.Step(m, WalkCommand{});
@@ -84,7 +91,7 @@ TEST(WalkingControllerTest, ARunOfInvalidMeasurementsEndsInDamping) {
 
 TEST(WalkingControllerTest, StandsThenStepsOnTheMeasurementsClock) {
   std::mt19937_64 rng(7);
-  const WalkingSettings settings;
+  const WalkingSettings settings = Onboard();
   WalkingController controller(Model(), settings, rng);
   Measurement m = StandingMeasurement(5.0);  // the clock need not start at zero
   const int ticks = static_cast<int>(std::lround(settings.gait.stand_s / 0.001));
@@ -101,7 +108,7 @@ TEST(WalkingControllerTest, StandsThenStepsOnTheMeasurementsClock) {
 
 TEST(WalkingControllerTest, ATickAllocatesNothingOnTheHeap) {
   std::mt19937_64 rng(7);
-  const WalkingSettings settings;
+  const WalkingSettings settings = Onboard();
   WalkingController controller(Model(), settings, rng);
   Measurement m = StandingMeasurement();
   // Standing and stepping ticks (the feet report contact: steps end at touchdown_min_phase).

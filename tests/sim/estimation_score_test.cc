@@ -17,8 +17,8 @@ TEST(EstimationScoreTest, OnAShortWalkTheOnboardEstimateTracksTheTruth) {
   WalkConfig scenario;
   scenario.sim.duration_s = 7.0;
   scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0}, CommandSegment{3.0, 0.3, 0.0, 0.0}};
-  const control::WalkingSettings settings;
-  ASSERT_EQ(settings.estimator, estimation::EstimatorKind::kOnboard);
+  control::WalkingSettings settings;
+  settings.estimator = estimation::EstimatorKind::kOnboard;
   const WalkSummary summary = RunWalk(scenario, settings, {});
   ASSERT_FALSE(summary.fell);
   const EstimationResult& e = summary.estimation;

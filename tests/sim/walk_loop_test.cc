@@ -69,7 +69,8 @@ class RecordingPart final : public LoopPart {
 
 TEST(WalkLoopTest, ReadsStepsWritesAndCallsItsPartsInOrder) {
   const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
-  const control::WalkingSettings settings;
+  control::WalkingSettings settings;
+  settings.estimator = estimation::EstimatorKind::kOnboard;  // no truth source here
   MujocoRobot robot(model, settings.control_period_s);
   std::vector<std::string> calls;
   RecordingBackend backend(&robot, &calls);
