@@ -13,6 +13,7 @@
 
 #include "adaptation/neural_regulator.h"
 #include "app/commands.h"
+#include "app/lip_numbers.h"
 #include "common/error.h"
 #include "lip/footstep_controller.h"
 #include "lip/lip_model.h"
@@ -23,10 +24,6 @@ namespace {
 
 using nlohmann::json;
 
-// The robot's defaults (Digit-like): CoM height, step time, nominal step width.
-constexpr double kDefaultZ0_m = 0.95;
-constexpr double kDefaultStepTime_s = 0.3;
-constexpr double kDefaultWidth_m = 0.22;
 constexpr double kMaxSpeed_mps = 3.0;
 constexpr double kMaxWidth_m = 1.0;
 constexpr double kMaxXi = 1.0;
@@ -64,13 +61,16 @@ json Vec(const Eigen::Vector2d& v) { return json::array({v.x(), v.y()}); }
 // A step count, or null when the walk never stays below the target.
 json Steps(int steps) { return steps < 0 ? json(nullptr) : json(steps); }
 
-struct LipFlags {
-  double z0_m = kDefaultZ0_m;
-  double step_time_s = kDefaultStepTime_s;
-  double vx_mps = 0.0;
-  double vy_mps = 0.0;
-  double width_m = kDefaultWidth_m;
+lip::LipParams ValidatedLip(const LipInputs& in) {
+  CheckRange("--z0", in.z0_m, lip::kMinZ0_m, lip::kMaxZ0_m, "m");
+  CheckRange("--step-time", in.step_time_s, lip::kMinStepTime_s, lip::kMaxStepTime_s, "s");
+  CheckRange("--vx", in.vx_mps, -kMaxSpeed_mps, kMaxSpeed_mps, "m/s");
+  CheckRange("--vy", in.vy_mps, -kMaxSpeed_mps, kMaxSpeed_mps, "m/s");
+  CheckRange("--width", in.width_m, 0.0, kMaxWidth_m, "m");
+  return lip::LipParams{in.z0_m, in.step_time_s};
+}
 
+struct LipFlags : LipInputs {
   void Add(CLI::App* command) {
     command->add_option("--z0", z0_m, "CoM height over the stance foot [m]")->capture_default_str();
     command->add_option("--step-time", step_time_s, "step duration T [s]")->capture_default_str();
@@ -79,36 +79,10 @@ struct LipFlags {
     command->add_option("--width", width_m, "nominal step width [m]")->capture_default_str();
   }
 
-  lip::LipParams Validated() const {
-    CheckRange("--z0", z0_m, lip::kMinZ0_m, lip::kMaxZ0_m, "m");
-    CheckRange("--step-time", step_time_s, lip::kMinStepTime_s, lip::kMaxStepTime_s, "s");
-    CheckRange("--vx", vx_mps, -kMaxSpeed_mps, kMaxSpeed_mps, "m/s");
-    CheckRange("--vy", vy_mps, -kMaxSpeed_mps, kMaxSpeed_mps, "m/s");
-    CheckRange("--width", width_m, 0.0, kMaxWidth_m, "m");
-    return lip::LipParams{z0_m, step_time_s};
-  }
+  lip::LipParams Validated() const { return ValidatedLip(*this); }
 };
 
-void RunLip(const LipFlags& flags) {
-  const lip::LipParams params = flags.Validated();
-  const lip::P1Target p1 = lip::P1TargetFor(params, flags.vx_mps);
-  const lip::P2Targets p2 = lip::P2TargetsFor(params, flags.vy_mps, flags.width_m);
-  const Eigen::RowVector2d K = lip::DeadbeatGain(params);
-  const json out = {
-      {"lambda", params.Lambda_1ps()},
-      {"sigma1", lip::Sigma1(params)},
-      {"sigma2", lip::Sigma2(params)},
-      {"d2", lip::D2(params, flags.vy_mps)},
-      {"deadbeat_K", json::array({K(0), K(1)})},
-      {"p1", {{"x_star", Vec(p1.x_star)}, {"u_star", p1.u_star_m}}},
-      {"p2",
-       {{"u_left", p2.u_left_m},
-        {"u_right", p2.u_right_m},
-        {"y_star_left", Vec(p2.y_star_left)},
-        {"y_star_right", Vec(p2.y_star_right)}}},
-  };
-  std::cout << out.dump(2) << "\n";
-}
+void RunLip(const LipFlags& flags) { std::cout << LipNumbers(flags).dump(2) << "\n"; }
 
 struct TemplateFlags {
   LipFlags lip;
@@ -260,6 +234,26 @@ void RunTemplate(const TemplateFlags& flags) {
 }
 
 }  // namespace
+
+json LipNumbers(const LipInputs& inputs) {
+  const lip::LipParams params = ValidatedLip(inputs);
+  const lip::P1Target p1 = lip::P1TargetFor(params, inputs.vx_mps);
+  const lip::P2Targets p2 = lip::P2TargetsFor(params, inputs.vy_mps, inputs.width_m);
+  const Eigen::RowVector2d K = lip::DeadbeatGain(params);
+  return {
+      {"lambda", params.Lambda_1ps()},
+      {"sigma1", lip::Sigma1(params)},
+      {"sigma2", lip::Sigma2(params)},
+      {"d2", lip::D2(params, inputs.vy_mps)},
+      {"deadbeat_K", json::array({K(0), K(1)})},
+      {"p1", {{"x_star", Vec(p1.x_star)}, {"u_star", p1.u_star_m}}},
+      {"p2",
+       {{"u_left", p2.u_left_m},
+        {"u_right", p2.u_right_m},
+        {"y_star_left", Vec(p2.y_star_left)},
+        {"y_star_right", Vec(p2.y_star_right)}}},
+  };
+}
 
 void RegisterLipCommands(CLI::App& app) {
   auto lip_flags = std::make_shared<LipFlags>();

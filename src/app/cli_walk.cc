@@ -2,8 +2,6 @@
 // MuJoCo under the walking controller, writes log.csv, summary.json and the effective
 // config.yaml to the output folder.
 
-#include <filesystem>
-#include <fstream>
 #include <iostream>
 #include <memory>
 #include <string>
@@ -29,18 +27,8 @@ struct WalkOptions {
 int RunWalkCommand(const WalkOptions& options) {
   const config::WalkConfig walk_config =
       ResolveWalkConfig(options.config_path, options.overrides, options.duration_s);
-  PrepareOutputFolder(options.out_dir, "--out");
-  sim::RunOptions run_options;
-  run_options.out_dir = options.out_dir;
-  run_options.progress = !options.quiet;
-  const sim::WalkSummary summary = sim::RunWalk(walk_config, walk_config, run_options);
-  // Written after the run, beside the summary: a run that failed leaves no outputs behind.
-  {
-    std::ofstream effective(std::filesystem::path(options.out_dir) / "config.yaml");
-    if (!effective) throw InputError("--out '" + options.out_dir + "': folder is not writable");
-    effective << "# The effective configuration of this run (defaults filled in).\n"
-              << config::ToYaml(walk_config);
-  }
+  const sim::WalkSummary summary =
+      RunWalkToFolder(walk_config, options.out_dir, !options.quiet, "--out");
   std::cout << sim::SummaryJson(summary) << "\n";
   if (!options.quiet) {
     std::cerr << "lipwalk: wrote " << options.out_dir << "/{log.csv,summary.json,config.yaml}"

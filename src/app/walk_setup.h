@@ -17,4 +17,10 @@ namespace lipwalk::app {
 config::WalkConfig ResolveWalkConfig(const std::string& config_path,
                                      const std::vector<std::string>& overrides, double duration_s);
 
+// The walk of `lipwalk walk` (and of the Python binding's walk()): runs walk_config; with an
+// out_dir (created first; a folder that cannot be is bad input named by `out_flag`), writes
+// log.csv and summary.json, then config.yaml, the effective configuration, beside them.
+sim::WalkSummary RunWalkToFolder(const config::WalkConfig& walk_config, const std::string& out_dir,
+                                 bool progress, const std::string& out_flag = "--out");
+
 }  // namespace lipwalk::app

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <iomanip>
+#include <type_traits>
+#include <utility>
 
 #include "common/error.h"
 #include "robot/kinematics.h"
@@ -13,8 +15,16 @@ namespace {
 // A column whose value is `value(row)`, streamed as its own type (double, int or char).
 template <typename Value>
 LogColumn Column(std::string name, Value value) {
+  using Type = decltype(value(std::declval<const LogRow&>()));
+  static_assert(
+      std::is_same_v<Type, double> || std::is_same_v<Type, int> || std::is_same_v<Type, char>,
+      "a log column is a double, an int or a char");
+  const LogValueKind kind = std::is_same_v<Type, double> ? LogValueKind::kReal
+                            : std::is_same_v<Type, int>  ? LogValueKind::kInteger
+                                                         : LogValueKind::kCharacter;
   return LogColumn{std::move(name),
-                   [value](std::ostream& out, const LogRow& row) { out << value(row); }};
+                   [value](std::ostream& out, const LogRow& row) { out << value(row); }, kind,
+                   [value](const LogRow& row) { return static_cast<double>(value(row)); }};
 }
 
 const control::ControllerTelemetry& T(const LogRow& row) { return row.controller.telemetry(); }
@@ -139,12 +149,27 @@ const std::vector<LogColumn>& LogColumns() {
   return columns;
 }
 
+LogRow MakeLogRow(const TickContext& tick, const robot::RobotModel& controller_model) {
+  const control::WalkingController& controller = *tick.controller;
+  const Eigen::Matrix3d base_rotation_W = tick.base.orientation_W.toRotationMatrix();
+  return LogRow{tick,
+                controller,
+                controller_model,
+                base_rotation_W,
+                robot::YawOf(base_rotation_W),
+                controller.kinematics().com_position_W()};
+}
+
+int LogEvery(double log_rate_hz, double control_dt_s) {
+  return std::max(1, static_cast<int>(std::lround((1.0 / control_dt_s) / log_rate_hz)));
+}
+
 WalkLog::WalkLog(const std::filesystem::path& final_path, const robot::RobotModel& controller_model,
                  double log_rate_hz, double control_dt_s)
     : final_path_(final_path),
       partial_path_(final_path.string() + ".partial"),
       model_(&controller_model),
-      log_every_(std::max(1, static_cast<int>(std::lround((1.0 / control_dt_s) / log_rate_hz)))),
+      log_every_(LogEvery(log_rate_hz, control_dt_s)),
       out_(partial_path_) {
   if (!out_) throw RunError("cannot write '" + partial_path_.string() + "'");
   const std::vector<LogColumn>& columns = LogColumns();
@@ -154,14 +179,7 @@ WalkLog::WalkLog(const std::filesystem::path& final_path, const robot::RobotMode
 
 void WalkLog::AfterTick(const TickContext& tick) {
   if (tick.index % log_every_ != 0) return;
-  const control::WalkingController& controller = *tick.controller;
-  const Eigen::Matrix3d base_rotation_W = tick.base.orientation_W.toRotationMatrix();
-  const LogRow row{tick,
-                   controller,
-                   *model_,
-                   base_rotation_W,
-                   robot::YawOf(base_rotation_W),
-                   controller.kinematics().com_position_W()};
+  const LogRow row = MakeLogRow(tick, *model_);
   bool first = true;
   for (const LogColumn& column : LogColumns()) {
     if (!first) out_ << ',';
@@ -174,6 +192,22 @@ void WalkLog::AfterTick(const TickContext& tick) {
 void WalkLog::Commit() {
   out_.close();
   std::filesystem::rename(partial_path_, final_path_);
+}
+
+WalkLogRecorder::WalkLogRecorder(const robot::RobotModel& controller_model, double log_rate_hz,
+                                 double control_dt_s, long expected_ticks)
+    : model_(&controller_model),
+      log_every_(LogEvery(log_rate_hz, control_dt_s)),
+      columns_(LogColumns().size()) {
+  const long rows = std::max(0L, expected_ticks) / log_every_ + 1;
+  for (std::vector<double>& column : columns_) column.reserve(static_cast<std::size_t>(rows));
+}
+
+void WalkLogRecorder::AfterTick(const TickContext& tick) {
+  if (tick.index % log_every_ != 0) return;
+  const LogRow row = MakeLogRow(tick, *model_);
+  const std::vector<LogColumn>& columns = LogColumns();
+  for (std::size_t c = 0; c < columns.size(); ++c) columns_[c].push_back(columns[c].value(row));
 }
 
 }  // namespace lipwalk::sim

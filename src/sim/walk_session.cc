@@ -74,6 +74,10 @@ WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSetti
                                      models_.controller, scenario.sim.log_rate_hz,
                                      robot_.control_dt_s());
   }
+  if (options.record_log) {
+    recorder_ = std::make_unique<WalkLogRecorder>(models_.controller, scenario.sim.log_rate_hz,
+                                                  robot_.control_dt_s(), total_ticks_);
+  }
   if (options.on_tick) hook_ = std::make_unique<TickHook>(options, robot_);
   // The fault corrupts what the schedule and the controller see this tick; the judge decides
   // (and may enter damping mode) before the log records the tick.
@@ -81,6 +85,7 @@ WalkSession::WalkSession(const WalkConfig& scenario, const control::WalkingSetti
   loop_.Add(&schedule_);
   loop_.Add(&judge_);
   if (log_) loop_.Add(log_.get());
+  if (recorder_) loop_.Add(recorder_.get());
   if (hook_) loop_.Add(hook_.get());
   loop_.Add(&console_);
   wall_start_ = Clock::now();

@@ -35,6 +35,9 @@ struct RunOptions {
   // No end: the scenario's duration is ignored and done() only after a fall or fault stop; no
   // velocity samples are kept (the segments of the summary stay empty). For the viewer.
   bool endless = false;
+  // Keeps the log's rows in memory (WalkLogRecorder, the rows log.csv would have), with or
+  // without out_dir: for the Python binding's Simulation.log().
+  bool record_log = false;
 };
 
 class WalkSession {
@@ -64,6 +67,9 @@ class WalkSession {
   const WalkJudge& judge() const { return judge_; }
   const WalkLoop& loop() const { return loop_; }
   double time_s() const { return robot_.time_s(); }
+  // With options.record_log; null otherwise.
+  const WalkLogRecorder* recorded_log() const { return recorder_.get(); }
+  const robot::RobotModel& controller_model() const { return models_.controller; }
 
  private:
   class TickHook;
@@ -79,8 +85,9 @@ class WalkSession {
   MeasurementFaultInjector fault_;
   CommandSchedule schedule_;
   WalkJudge judge_;
-  std::unique_ptr<WalkLog> log_;    // with out_dir
-  std::unique_ptr<TickHook> hook_;  // with options.on_tick
+  std::unique_ptr<WalkLog> log_;               // with out_dir
+  std::unique_ptr<WalkLogRecorder> recorder_;  // with options.record_log
+  std::unique_ptr<TickHook> hook_;             // with options.on_tick
   ConsoleMessages console_;
   long total_ticks_;
   std::chrono::steady_clock::time_point wall_start_;
