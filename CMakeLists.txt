@@ -12,6 +12,16 @@ endif()
 option(LIPWALK_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(LIPWALK_BUILD_BENCHMARKS "Build the Google Benchmark targets" ON)
 option(LIPWALK_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+option(LIPWALK_PYTHON "Build the Python module lipwalk (python/) when pybind11 is found" ON)
+if(LIPWALK_SANITIZE AND LIPWALK_PYTHON)
+  # An ASan-built extension cannot be loaded into Debian's (uninstrumented) python3.
+  message(STATUS "lipwalk: LIPWALK_SANITIZE is on: not building the Python module")
+  set(LIPWALK_PYTHON OFF)
+endif()
+if(LIPWALK_PYTHON)
+  # The stage libraries are linked into the module, a shared object.
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
 
 if(LIPWALK_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=all)
@@ -76,6 +86,10 @@ target_compile_options(lipwalk PRIVATE -Wall -Wextra -Wpedantic)
 install(TARGETS lipwalk RUNTIME DESTINATION bin)
 install(DIRECTORY models configs scripts DESTINATION share/lipwalk
   USE_SOURCE_PERMISSIONS PATTERN "__pycache__" EXCLUDE)
+
+if(LIPWALK_PYTHON)
+  add_subdirectory(python)
+endif()
 
 if(LIPWALK_BUILD_TESTS)
   enable_testing()

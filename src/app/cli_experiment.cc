@@ -19,6 +19,7 @@
 #include <vector>
 
 #include "app/commands.h"
+#include "app/experiment_plans.h"
 #include "app/walk_setup.h"
 #include "common/data_dir.h"
 #include "common/error.h"
@@ -114,18 +115,6 @@ struct ExperimentOptions {
 
 // --- `lipwalk experiment robustness` -------------------------------------------------------
 
-config::WalkConfig LoadExperimentConfig(const fs::path& path,
-                                        const std::vector<std::string>& overrides) {
-  if (!fs::is_regular_file(path)) {
-    throw RunError("the experiment's configuration " + path.string() + " is missing");
-  }
-  config::WalkConfig walk_config = config::LoadWalkConfig(path.string());
-  for (const std::string& assignment : overrides) {
-    config::ApplyOverride(walk_config, assignment, "--set " + assignment);
-  }
-  return walk_config;
-}
-
 nlohmann::json SafetyJson(const sim::WalkSummary& s) {
   return nlohmann::json::parse(sim::SummaryJson(s))["safety"];
 }
@@ -166,64 +155,18 @@ int WriteManifestAndResults(const nlohmann::json& manifest, const fs::path& out_
 }
 
 int RunRobustness(const Experiment& experiment, const ExperimentOptions& options) {
-  const fs::path config_dir = DataDir() / "configs" / "experiments";
-  const config::WalkConfig push_config =
-      LoadExperimentConfig(config_dir / "robustness-push.yaml", options.overrides);
-  const config::WalkConfig case_config =
-      LoadExperimentConfig(config_dir / "robustness.yaml", options.overrides);
-  // The mismatch and terrain cases: each a set of keys on top of robustness.yaml.
-  const fs::path cases_path = config_dir / "robustness-cases.yaml";
-  if (!fs::is_regular_file(cases_path)) {
-    throw RunError("the experiment's configuration " + cases_path.string() + " is missing");
-  }
-  const std::vector<config::ConfigCase> cases =
-      config::LoadConfigCases(cases_path.string(), DataDir().string());
+  const RobustnessPlan plan = PlanRobustness(options.overrides, options.quick);
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
   const int threads = std::clamp(options.threads, 1, 2);
-
-  // Push recovery.
-  sim::PushSweep sweep;
-  if (options.quick) {
-    sweep.impulses_Ns = {5.0, 30.0};
-    sweep.trials = 1;
-  } else {
-    sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0};
-    sweep.trials = 20;
-  }
-  const config::WalkConfig& push_base = push_config;
-  const control::WalkingSettings push_settings = push_config;
-  std::mt19937_64 push_rng(push_base.sim.seed);
-  const std::vector<sim::PushTrial> trials = sim::MakePushTrials(sweep, push_rng);
-  std::vector<sim::WalkJob> jobs;
-  for (const sim::PushTrial& trial : trials) {
-    jobs.push_back({sim::PushScenario(push_base, sweep, trial), push_settings});
-  }
-  // Mismatch and terrain, frontal regulator on and off.
-  struct CaseRun {
-    const config::ConfigCase* spec;
-    bool regulator;
-  };
-  std::vector<CaseRun> case_runs;
-  for (const config::ConfigCase& c : cases) {
-    for (bool regulator : {true, false}) {
-      config::WalkConfig walk_config = case_config;
-      config::ApplyOverride(walk_config,
-                            std::string("footstep.frontal.adapt=") + (regulator ? "true" : "false"),
-                            "experiment robustness");
-      if (options.quick) {
-        config::ApplyOverride(walk_config, "sim.duration_s=12", "experiment robustness --quick");
-      }
-      config::ApplyCase(c, cases_path.string(), walk_config);
-      jobs.push_back({walk_config, walk_config});
-      case_runs.push_back({&c, regulator});
-    }
-  }
+  const std::vector<sim::PushTrial>& trials = plan.trials;
+  const sim::PushSweep& sweep = plan.sweep;
+  const config::WalkConfig& push_base = plan.push_base;
   if (!options.quiet) {
     std::cerr << "lipwalk: experiment robustness: " << trials.size() << " push trials and "
-              << case_runs.size() << " mismatch / terrain walks on " << threads << " thread(s)"
+              << plan.case_runs.size() << " mismatch / terrain walks on " << threads << " thread(s)"
               << (options.quick ? " (--quick)" : "") << "\n";
   }
-  const std::vector<sim::WalkOutcome> outcomes = sim::RunWalks(jobs, threads, !options.quiet);
+  const std::vector<sim::WalkOutcome> outcomes = sim::RunWalks(plan.jobs, threads, !options.quiet);
 
   nlohmann::json manifest;
   manifest["experiment"] = experiment.name;
@@ -258,14 +201,15 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
          {"duration_s", s.duration_s}});
   }
   manifest["cases"] = nlohmann::json::array();
-  for (std::size_t k = 0; k < case_runs.size(); ++k) {
+  for (std::size_t k = 0; k < plan.case_runs.size(); ++k) {
+    const config::ConfigCase& spec = plan.cases[plan.case_runs[k].case_index];
     const sim::WalkSummary& s = outcomes[trials.size() + k].summary;
     const sim::SegmentResult& segment = s.segments.back();
     manifest["cases"].push_back(
-        {{"name", case_runs[k].spec->name},
-         {"group", case_runs[k].spec->group},
-         {"label", case_runs[k].spec->label},
-         {"frontal_regulator", case_runs[k].regulator},
+        {{"name", spec.name},
+         {"group", spec.group},
+         {"label", spec.label},
+         {"frontal_regulator", plan.case_runs[k].regulator},
          {"fell", s.fell},
          {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},
          {"duration_s", s.duration_s},
@@ -283,75 +227,11 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
 
 // --- `lipwalk experiment envelope` ---------------------------------------------------------
 
-struct EnvelopeDirection {
-  std::string name;
-  std::string label;
-  config::CommandSegment unit;  // the command per unit of level
-  config::CommandSegment base;  // plus this (turning while walking)
-  std::vector<double> levels;   // increasing
-};
-
-std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
-  auto range = [quick](double first, double step, int count) {
-    std::vector<double> levels;
-    for (int i = 0; i < (quick ? 1 : count); ++i) {
-      levels.push_back(std::round((first + step * i) * 1000.0) / 1000.0);  // 0.9, not 0.90000001
-    }
-    return levels;
-  };
-  using Segment = config::CommandSegment;
-  return {
-      {"forward", "vx > 0", Segment{0, 1, 0, 0}, Segment{}, range(0.2, 0.1, 14)},
-      {"backward", "vx < 0", Segment{0, -1, 0, 0}, Segment{}, range(0.2, 0.1, 14)},
-      {"left", "vy > 0", Segment{0, 0, 1, 0}, Segment{}, range(0.1, 0.1, 6)},
-      {"right", "vy < 0", Segment{0, 0, -1, 0}, Segment{}, range(0.1, 0.1, 6)},
-      {"turn-left", "yaw rate > 0 in place", Segment{0, 0, 0, 1}, Segment{}, range(0.25, 0.25, 4)},
-      {"turn-right", "yaw rate < 0 in place", Segment{0, 0, 0, -1}, Segment{},
-       range(0.25, 0.25, 4)},
-      {"turn-left-walking", "yaw rate > 0 at vx 0.5", Segment{0, 0, 0, 1}, Segment{0, 0.5, 0, 0},
-       range(0.25, 0.25, 4)},
-      {"turn-right-walking", "yaw rate < 0 at vx 0.5", Segment{0, 0, 0, -1}, Segment{0, 0.5, 0, 0},
-       range(0.25, 0.25, 4)},
-  };
-}
-
 int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) {
-  const fs::path config_dir = DataDir() / "configs" / "experiments";
-  const config::WalkConfig base_config =
-      LoadExperimentConfig(config_dir / "envelope.yaml", options.overrides);
+  const EnvelopePlan plan = PlanEnvelope(options.overrides, options.quick);
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
-  const double hold_s = options.quick ? 4.0 : 20.0;
-  const double start_s = base_config.gait.stand_s + base_config.gait.step_in_place_s;
-
-  struct EnvelopeRun {
-    const EnvelopeDirection* direction;
-    double level;
-    config::CommandSegment command;
-  };
-  const std::vector<EnvelopeDirection> directions = EnvelopeDirections(options.quick);
-  std::vector<EnvelopeRun> runs;
-  std::vector<sim::WalkJob> jobs;
-  for (const EnvelopeDirection& direction : directions) {
-    for (double level : direction.levels) {
-      config::CommandSegment command;
-      command.t_s = start_s;
-      command.vx_mps = direction.base.vx_mps + level * direction.unit.vx_mps;
-      command.vy_mps = direction.base.vy_mps + level * direction.unit.vy_mps;
-      command.yaw_rate_radps =
-          direction.base.yaw_rate_radps + level * direction.unit.yaw_rate_radps;
-      config::WalkConfig walk_config = base_config;
-      walk_config.command = {config::CommandSegment{}, command};
-      const double ramp_s = std::max(
-          {std::abs(command.vx_mps) / walk_config.envelope.acceleration_mps2,
-           std::abs(command.vy_mps) / walk_config.envelope.acceleration_mps2,
-           std::abs(command.yaw_rate_radps) / walk_config.envelope.yaw_acceleration_radps2});
-      walk_config.sim.duration_s = start_s + ramp_s + hold_s;
-      walk_config.sim.stop_at_end_s = 0.0;
-      config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
-      jobs.push_back({walk_config, walk_config});
-      runs.push_back({&direction, level, command});
-    }
-  }
+  const config::WalkConfig& base_config = plan.base;
+  const std::vector<sim::WalkJob>& jobs = plan.jobs;
   const int threads = std::clamp(options.threads, 1, 2);
   if (!options.quiet) {
     std::cerr << "lipwalk: experiment envelope: " << jobs.size() << " walks on " << threads
@@ -365,26 +245,27 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
   manifest["configs"] = {"configs/experiments/envelope.yaml"};
   manifest["overrides"] = options.overrides;
   manifest["quick"] = options.quick;
-  manifest["hold_s"] = hold_s;
+  manifest["hold_s"] = plan.hold_s;
   manifest["acceleration_limit_mps2"] = base_config.envelope.acceleration_mps2;
   manifest["yaw_acceleration_limit_radps2"] = base_config.envelope.yaw_acceleration_radps2;
   manifest["directions"] = nlohmann::json::array();
-  for (const EnvelopeDirection& direction : directions) {
+  for (const EnvelopeDirection& direction : plan.directions) {
     manifest["directions"].push_back({{"name", direction.name}, {"label", direction.label}});
   }
   manifest["runs"] = nlohmann::json::array();
-  for (std::size_t k = 0; k < runs.size(); ++k) {
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const EnvelopePlan::Run& run = plan.runs[k];
     const sim::WalkSummary& s = outcomes[k].summary;
     const sim::SegmentResult& segment = s.segments.back();
     auto if_complete = [&segment](double value) {
       return segment.complete ? nlohmann::json(value) : nlohmann::json();
     };
     manifest["runs"].push_back(
-        {{"direction", runs[k].direction->name},
-         {"level", runs[k].level},
-         {"cmd_vx_mps", runs[k].command.vx_mps},
-         {"cmd_vy_mps", runs[k].command.vy_mps},
-         {"cmd_yaw_rate_radps", runs[k].command.yaw_rate_radps},
+        {{"direction", plan.directions[run.direction_index].name},
+         {"level", run.level},
+         {"cmd_vx_mps", run.command.vx_mps},
+         {"cmd_vy_mps", run.command.vy_mps},
+         {"cmd_yaw_rate_radps", run.command.yaw_rate_radps},
          {"duration_s", jobs[k].scenario.sim.duration_s},
          {"fell", s.fell},
          {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},

@@ -1,0 +1,64 @@
+#pragma once
+// The walks of the sweep experiments (`lipwalk experiment robustness` and `envelope`): which
+// scenarios they run, built once here for the command line (which runs them on threads,
+// cli_experiment.cc) and for the Python binding (which runs them on Dask). Every walk's scenario
+// is its settings too (WalkJob::settings is the scenario's controller part).
+
+#include <string>
+#include <vector>
+
+#include "config/config_cases.h"
+#include "config/walk_config.h"
+#include "sim/robustness.h"
+
+namespace lipwalk::app {
+
+// Reads an experiment's configuration (configs/experiments/...), then the user's "key=value"
+// overrides (errors name "--set key=value"). RunError if the shipped file is missing.
+config::WalkConfig LoadExperimentConfig(const std::string& path,
+                                        const std::vector<std::string>& overrides);
+
+struct RobustnessPlan {
+  config::WalkConfig push_base;  // robustness-push.yaml with the overrides
+  sim::PushSweep sweep;
+  std::vector<sim::PushTrial> trials;  // jobs[0, trials.size())
+  std::vector<config::ConfigCase> cases;
+  struct CaseRun {
+    std::size_t case_index;  // into cases
+    bool regulator;          // footstep.frontal.adapt
+  };
+  std::vector<CaseRun> case_runs;  // jobs[trials.size(), ...)
+  std::vector<sim::WalkJob> jobs;
+};
+
+// Push trials (push times drawn from push_base.sim.seed), then each mismatch / terrain case of
+// robustness-cases.yaml with the frontal regulator on and off. `quick`: 1 trial at 5 and 30 N*s,
+// 12 s cases. From the data folder's configs/experiments/.
+RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool quick);
+
+struct EnvelopeDirection {
+  std::string name;
+  std::string label;
+  config::CommandSegment unit;  // the command per unit of level
+  config::CommandSegment base;  // plus this (turning while walking)
+  std::vector<double> levels;   // increasing
+};
+
+struct EnvelopePlan {
+  config::WalkConfig base;  // envelope.yaml with the overrides
+  double hold_s = 0.0;      // at the command, after the ramp
+  std::vector<EnvelopeDirection> directions;
+  struct Run {
+    std::size_t direction_index;  // into directions
+    double level;
+    config::CommandSegment command;
+  };
+  std::vector<Run> runs;  // one per job
+  std::vector<sim::WalkJob> jobs;
+};
+
+// Per direction and level: stand, then the command from the end of stepping in place, ramped at
+// the acceleration limit and held `hold_s` (20 s; `quick`: the first level only, 4 s).
+EnvelopePlan PlanEnvelope(const std::vector<std::string>& overrides, bool quick);
+
+}  // namespace lipwalk::app
