@@ -377,6 +377,7 @@ py::list EnvelopeCases(const std::vector<std::string>& overrides, bool quick) {
     info["cmd_vy_mps"] = run.command.vy_mps;
     info["cmd_yaw_rate_radps"] = run.command.yaw_rate_radps;
     info["hold_s"] = plan.hold_s;
+    info["duration_s"] = plan.jobs[k].scenario.sim.duration_s;
     cases.append(py::dict(py::arg("name") = direction.name + " " + std::to_string(run.level),
                           py::arg("info") = info, py::arg("config") = configs[k]));
   }

@@ -35,3 +35,17 @@ foreach(stage ${test_stages})
     endif()
   endif()
 endforeach()
+
+# The Python package's tests (tests/python, pytest with Debian's /usr/bin/python3), one ctest
+# per file so that ctest -j runs them side by side. Not in sanitizer builds (no module there).
+if(TARGET _lipwalk)
+  file(GLOB python_tests CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/python/test_*.py")
+  foreach(test_file ${python_tests})
+    get_filename_component(test_name "${test_file}" NAME_WE)
+    add_test(NAME python.${test_name}
+      COMMAND ${LIPWALK_PYTHON_EXECUTABLE} -m pytest -q -p no:cacheprovider "${test_file}"
+      WORKING_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/python")
+    set_tests_properties(python.${test_name} PROPERTIES TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python;LIPWALK_BINARY=$<TARGET_FILE:lipwalk>;PYTHONDONTWRITEBYTECODE=1")
+  endforeach()
+endif()

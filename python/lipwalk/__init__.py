@@ -25,12 +25,13 @@ if not os.environ.get("LIPWALK_DATA_DIR") and os.path.isdir(os.path.join(_instal
 
 from . import _lipwalk  # noqa: E402
 from ._lipwalk import ConfigError, RunError  # noqa: E402,F401
-from .sweep import sweep, robustness_cases, envelope_cases, SUMMARY_TIMING_KEYS  # noqa: E402,F401
+from . import sweeps  # noqa: E402,F401
+from .sweeps import sweep, robustness_cases, envelope_cases, envelope_rows, walk_result  # noqa: E402,F401,E501
 
 InputError = ConfigError  # the C++ name of the same error
 
 __all__ = ["lip", "load_config", "Simulation", "walk", "sweep", "robustness_cases",
-           "envelope_cases", "log_columns", "ConfigError", "RunError"]
+           "envelope_cases", "envelope_rows", "walk_result", "log_columns", "ConfigError", "RunError"]
 
 
 def _assignment(key, value):

@@ -84,3 +84,23 @@ def envelope_cases(quick=False, overrides=None):
     code; quick: its --quick."""
     from . import _overrides
     return list(_lipwalk.envelope_cases(_overrides(overrides), bool(quick)))
+
+
+def envelope_rows(results):
+    """The rows of `lipwalk experiment envelope`'s experiment.json "runs" from a sweep of
+    envelope_cases(): per run its command, whether it fell, and the last segment's means (None
+    when the walk ended before that segment's window did)."""
+    rows = []
+    for result in results:
+        info, summary = result["info"], result["summary"]
+        segment = summary["segments"][-1]
+        rows.append({
+            "direction": info["direction"], "level": info["level"],
+            "cmd_vx_mps": info["cmd_vx_mps"], "cmd_vy_mps": info["cmd_vy_mps"],
+            "cmd_yaw_rate_radps": info["cmd_yaw_rate_radps"],
+            "duration_s": info["duration_s"], "fell": summary["fell"],
+            "fall_time_s": summary["fall_time_s"],
+            "window_s": [segment["window_start_s"], segment["t_end_s"]],
+            "mean_vx_mps": segment["mean_vx_mps"], "mean_vy_mps": segment["mean_vy_mps"],
+            "mean_yaw_rate_radps": segment["mean_yaw_rate_radps"], "steps": summary["steps"]})
+    return rows
