@@ -18,6 +18,10 @@ packages=(
   libglfw3-dev             # GLFW: OpenGL context/window for `lipwalk video` and `lipwalk view`
   ffmpeg                   # encodes `lipwalk video` frames to MP4, writes viewer screenshots
   xvfb                     # a virtual X display: video and viewer tests run headless under it
+  pybind11-dev             # pybind11: the Python module lipwalk (python/)
+  python3-dev              # Python.h and the extension suffix for that module
+  python3-distributed      # Dask's distributed scheduler: lipwalk.sweep on local or cluster workers
+  python3-pytest           # the Python tests (tests/python, run by ctest)
 )
 if [ "${LIPWALK_EXTRA_PACKAGES:-}" != "" ]; then
   # shellcheck disable=SC2206

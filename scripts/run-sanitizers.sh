@@ -9,8 +9,10 @@ LIPWALK_EXTRA_PACKAGES="clang-14 libclang-rt-14-dev" "$here/scripts/install-deps
 build_dir=${LIPWALK_SANITIZE_BUILD_DIR:-$here/build-sanitize}
 fuzz_seconds=${LIPWALK_FUZZ_SECONDS:-60}
 
+# No Python module here: an ASan-built extension cannot be loaded into Debian's python3, and the
+# Python tests are not among these targets (the Release suite runs them).
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIPWALK_SANITIZE=ON \
-  -DLIPWALK_BUILD_BENCHMARKS=OFF >/dev/null
+  -DLIPWALK_BUILD_BENCHMARKS=OFF -DLIPWALK_PYTHON=OFF >/dev/null
 stages=(lip adaptation qp robot trajectory ik control config sim)
 targets=()
 for stage in "${stages[@]}"; do targets+=("test_$stage"); done

@@ -121,3 +121,39 @@ def test_state_is_the_last_log_row():
         assert state[name] == log[name][-1], name
     assert state["ticks"] == len(log["t"]) == 1234
     assert state["base_position_W"][0] == state["base_x"]
+
+
+def test_step_releases_the_gil():
+    """While one thread is inside step(), another runs Python: it counts through most of the
+    step. Were the GIL held, it could count only in the few ms before the step takes it."""
+    import threading
+    import time
+
+    def count_for(seconds):
+        n, end = 0, time.perf_counter() + seconds
+        while time.perf_counter() < end:
+            n += 1
+        return n
+
+    rate = count_for(0.2) / 0.2  # iterations per second of the loop below, alone
+    sim = lipwalk.Simulation(None, {"sim.duration_s": 6.0})
+    started = threading.Event()
+    span = {}
+
+    def walk():
+        started.set()
+        t0 = time.perf_counter()
+        sim.step(5.0)
+        span["s"] = time.perf_counter() - t0
+
+    walker = threading.Thread(target=walk)
+    walker.start()
+    started.wait()
+    count = 0
+    while walker.is_alive():
+        count += 1
+        time.perf_counter()
+    walker.join()
+    assert span["s"] > 0.1
+    # 20 % of the step's time, where a held GIL would allow ~5 ms (sys.getswitchinterval()).
+    assert count > 0.2 * rate * span["s"], (count, rate, span)
