@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
 #include <set>
 #include <sstream>
 #include <string>
@@ -55,6 +56,48 @@ TEST(WalkLogTest, HeaderAndRowsFollowTheTable) {
     ++rows;
   }
   EXPECT_EQ(rows, 20);  // 0.2 s at 100 Hz
+  std::filesystem::remove_all(dir);
+}
+
+// The in-memory log (RunOptions::record_log, the Python binding's log()) has log.csv's rows: the
+// same count, and each value written with the log's formatting is the file's cell.
+TEST(WalkLogTest, RecorderHoldsTheRowsOfTheFile) {
+  WalkConfig scenario;
+  scenario.sim.duration_s = 0.35;
+  scenario.sim.log_rate_hz = 40;  // a row every 25 ticks
+  scenario.world.sensor_noise.encoder_rad = 1e-3;
+  const std::filesystem::path dir = testing::TempDir("log_recorder");
+  RunOptions options;
+  options.out_dir = dir.string();
+  options.record_log = true;
+  WalkSession session(scenario, scenario, options);
+  while (!session.done()) session.Tick();
+  const WalkLogRecorder& recorder = *session.recorded_log();
+  const std::vector<LogColumn>& columns = LogColumns();
+  ASSERT_EQ(recorder.columns().size(), columns.size());
+  std::vector<std::string> rows_text;
+  for (std::size_t r = 0; r < recorder.rows(); ++r) {
+    std::ostringstream row;
+    row << std::setprecision(6);
+    for (std::size_t c = 0; c < columns.size(); ++c) {
+      const double value = recorder.columns()[c][r];
+      if (c > 0) row << ',';
+      switch (columns[c].kind) {
+        case LogValueKind::kReal: row << value; break;
+        case LogValueKind::kInteger: row << static_cast<int>(value); break;
+        case LogValueKind::kCharacter: row << static_cast<char>(value); break;
+      }
+    }
+    rows_text.push_back(row.str());
+  }
+  session.Finish();
+  std::ifstream log(dir / "log.csv");
+  std::string line;
+  ASSERT_TRUE(std::getline(log, line));  // the header
+  std::vector<std::string> file_rows;
+  while (std::getline(log, line)) file_rows.push_back(line);
+  EXPECT_EQ(file_rows.size(), 14u);  // 350 ticks (0 to 349), a row every 25: 0, 25, ..., 325
+  EXPECT_EQ(rows_text, file_rows);
   std::filesystem::remove_all(dir);
 }
 
