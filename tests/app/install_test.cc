@@ -89,8 +89,14 @@ TEST_F(InstallTest, LaysOutTheBinaryAndEveryDataFile) {
   }
   EXPECT_GT(files, 10);
   EXPECT_TRUE(fs::is_regular_file(share() / "configs" / "experiments" / "paper-velocity.yaml"));
-  // Only the binary and the data: no libraries, headers or test programs.
-  EXPECT_FALSE(fs::exists(prefix_ / "lib"));
+  // Only the binary, the data and (when built) the Python package: no static libraries,
+  // headers or test programs.
+  if (fs::exists(prefix_ / "lib")) {
+    const fs::path package = prefix_ / "lib" / "python3" / "dist-packages" / "lipwalk";
+    for (const fs::directory_entry& entry : fs::recursive_directory_iterator(prefix_ / "lib")) {
+      if (entry.is_regular_file()) EXPECT_TRUE(IsInside(entry.path(), package)) << entry.path();
+    }
+  }
   EXPECT_FALSE(fs::exists(prefix_ / "include"));
   int installed_programs = 0;
   for (const fs::directory_entry& entry : fs::directory_iterator(prefix_ / "bin")) {
