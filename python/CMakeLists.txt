@@ -8,6 +8,16 @@
 set(LIPWALK_PYTHON_EXECUTABLE /usr/bin/python3 CACHE FILEPATH "the Python the module is for")
 set(PYTHON_EXECUTABLE ${LIPWALK_PYTHON_EXECUTABLE} CACHE FILEPATH "" FORCE)
 set(Python_EXECUTABLE ${LIPWALK_PYTHON_EXECUTABLE} CACHE FILEPATH "" FORCE)
+# pybind11's CMake package requires the interpreter's headers (python3-dev), which pybind11-dev
+# does not pull in: without them, no module rather than a failed configure.
+execute_process(COMMAND ${LIPWALK_PYTHON_EXECUTABLE} -c
+  "import sysconfig; print(sysconfig.get_paths()['include'], end='')"
+  OUTPUT_VARIABLE python_include RESULT_VARIABLE python_result ERROR_QUIET)
+if(NOT python_result EQUAL 0 OR NOT EXISTS "${python_include}/Python.h")
+  message(STATUS "lipwalk: no ${LIPWALK_PYTHON_EXECUTABLE} with its headers (Debian python3-dev): "
+    "no Python module")
+  return()
+endif()
 find_package(pybind11 CONFIG QUIET)
 if(NOT pybind11_FOUND)
   message(STATUS "lipwalk: pybind11 not found (Debian pybind11-dev): no Python module")
