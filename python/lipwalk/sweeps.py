@@ -58,8 +58,13 @@ def sweep(cases, client=None, n_workers=None):
     if client is None:
         import distributed
         workers = n_workers or os.cpu_count() or 1
+        # The worker processes import this package from where this process found it (it may be
+        # on sys.path only, not on PYTHONPATH).
+        here = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+        path = os.pathsep.join(p for p in (here, os.environ.get("PYTHONPATH")) if p)
         cluster = distributed.LocalCluster(n_workers=workers, threads_per_worker=1,
-                                           processes=True, dashboard_address=None)
+                                           processes=True, dashboard_address=None,
+                                           env={"PYTHONPATH": path})
         own = (cluster, distributed.Client(cluster))
         client = own[1]
     try:
