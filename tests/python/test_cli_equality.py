@@ -124,18 +124,12 @@ def test_state_is_the_last_log_row():
 
 
 def test_step_releases_the_gil():
-    """While one thread is inside step(), another runs Python: it counts through most of the
-    step. Were the GIL held, it could count only in the few ms before the step takes it."""
+    """While one thread is inside step(), another runs Python: it gets CPU time through the step.
+    Were the GIL held, it would sleep waiting for it (waking only every switch interval, 5 ms,
+    for microseconds)."""
     import threading
     import time
 
-    def count_for(seconds):
-        n, end = 0, time.perf_counter() + seconds
-        while time.perf_counter() < end:
-            n += 1
-        return n
-
-    rate = count_for(0.2) / 0.2  # iterations per second of the loop below, alone
     sim = lipwalk.Simulation(None, {"sim.duration_s": 6.0})
     started = threading.Event()
     span = {}
@@ -149,11 +143,13 @@ def test_step_releases_the_gil():
     walker = threading.Thread(target=walk)
     walker.start()
     started.wait()
+    cpu0 = time.thread_time()  # this thread's CPU time
     count = 0
     while walker.is_alive():
         count += 1
-        time.perf_counter()
+    cpu_s = time.thread_time() - cpu0
     walker.join()
     assert span["s"] > 0.1
-    # 20 % of the step's time, where a held GIL would allow ~5 ms (sys.getswitchinterval()).
-    assert count > 0.2 * rate * span["s"], (count, rate, span)
+    # 5 % of the step's wall time: a spinning thread on a loaded 2-core machine gets more than
+    # that; one waiting for the GIL gets almost none.
+    assert cpu_s > 0.05 * span["s"], (cpu_s, span, count)
