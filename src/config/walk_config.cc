@@ -234,6 +234,10 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.pd.arm = {400, 40};
   // Feed-forward through the rods (the open tree's inverse dynamics misses their forces).
   config.pd.gravity_feedforward = true;
+  // The compliant legs let the CoM bob +-5 cm each step (the LIP's constant height lost): a
+  // vertical spring-damper on the CoM through the stance leg's force holds it (10 Hz-ish, damped).
+  config.pd.support_height_kp_per_s2 = 100.0;
+  config.pd.support_height_kd_per_s = 20.0;
   // The loaded leg's reference follows the measurement (no wind-up against the ground through
   // the springs), the swing leg tracks its path.
   config.pd.reference_integration = control::ReferenceIntegration::kMeasuredWhenLoaded;

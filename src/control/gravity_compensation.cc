@@ -40,7 +40,7 @@ GravityCompensation::GravityCompensation(const robot::RobotModel& model)
 
 const Eigen::VectorXd& GravityCompensation::Compute(
     robot::Kinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& qacc_desired,
-    bool double_support, Side stance) {
+    bool double_support, Side stance, double support_scale) {
   const mjModel& m = model_->mj();
   const mjData& d = kinematics.data();
   residual_ = kinematics.InverseDynamics(qacc_desired);
@@ -52,7 +52,7 @@ const Eigen::VectorXd& GravityCompensation::Compute(
   }
   // The ground's force through the sole(s), along the sole-to-CoM line, the weight in all.
   const Eigen::Vector3d com_W = kinematics.com_position_W();
-  const double weight_N = model_->total_mass_kg() * -m.opt.gravity[2];
+  const double weight_N = support_scale * model_->total_mass_kg() * -m.opt.gravity[2];
   auto apply_sole_force = [&](Side side, double share) {
     const int site = model_->sole_site(side);
     const Eigen::Vector3d sole_W = kinematics.site_pose(site).position_W;

@@ -31,10 +31,12 @@ class GravityCompensation {
 
   // For the state of the last kinematics.Update() and the generalized acceleration `qacc_desired`
   // (nv; zero: gravity and Coriolis only, the quasi-static torques). Returns nv entries, nonzero
-  // on motor dofs only; overwritten by the next call.
+  // on motor dofs only; overwritten by the next call. `support_scale` multiplies the ground's
+  // force: (g + a_z) / g for a desired vertical CoM acceleration a_z (1: just the weight).
   const Eigen::VectorXd& Compute(robot::Kinematics& kinematics,
                                  const Eigen::Ref<const Eigen::VectorXd>& qacc_desired,
-                                 bool double_support, robot::Side stance);
+                                 bool double_support, robot::Side stance,
+                                 double support_scale = 1.0);
 
  private:
   const robot::RobotModel* model_;

@@ -1,5 +1,6 @@
 #include "control/walking_controller.h"
 
+#include <algorithm>
 #include <cmath>
 #include <string>
 
@@ -227,8 +228,18 @@ void WalkingController::ComputeFeedforward(const Eigen::VectorXd& qvel_desired, 
     } else {
       feedforward_acceleration_.setZero();
     }
-    feedforward_ =
-        gravity_.Compute(kinematics_, feedforward_acceleration_, !stepping, gait_.stance());
+    // A vertical spring-damper on the CoM through the ground's force (zero gains: the weight).
+    const double gravity_mps2 = -model_->mj().opt.gravity[2];
+    const double height_error_m = lip_.states().stance_foot_W.z() + settings_.gait.com_height_m -
+                                  kinematics_.com_position_W().z();
+    const double vertical_acceleration_mps2 =
+        stepping ? settings_.pd.support_height_kp_per_s2 * height_error_m -
+                       settings_.pd.support_height_kd_per_s * kinematics_.com_velocity_W().z()
+                 : 0.0;
+    const double support_scale =
+        std::clamp((gravity_mps2 + vertical_acceleration_mps2) / gravity_mps2, 0.0, 2.0);
+    feedforward_ = gravity_.Compute(kinematics_, feedforward_acceleration_, !stepping,
+                                    gait_.stance(), support_scale);
     return;
   }
   if (!settings_.pd.swing_feedforward || !stepping) return;

@@ -204,6 +204,10 @@ struct PdSettings {
   // torques that hold the measured pose, the weight through the stance sole, and with
   // swing_feedforward the IK's acceleration too. Digit v3's compliant closed-chain legs need it.
   bool gravity_feedforward = false;
+  // Gravity feed-forward while stepping: the ground's force also pushes the CoM toward its height
+  // (a vertical spring-damper on the CoM, 1/s^2 and 1/s; 0: the weight only).
+  double support_height_kp_per_s2 = 0.0;
+  double support_height_kd_per_s = 0.0;
   double feedforward_acceleration_filter_s = 0.01;
   double feedforward_scale = 1.0;
   double damping_mode_kd_Nms_per_rad = 20.0;
@@ -227,6 +231,10 @@ struct PdSettings {
     f.Flag("gravity_feedforward", &S::gravity_feedforward,
            "gravity (and with swing_feedforward the IK's acceleration) torque on every motor, "
            "through the loop closures");
+    f.Number("support_height_kp_per_s2", &S::support_height_kp_per_s2, Closed(0.0, 1000.0),
+             "gravity feed-forward: CoM height stiffness through the ground force");
+    f.Number("support_height_kd_per_s", &S::support_height_kd_per_s, Closed(0.0, 100.0),
+             "gravity feed-forward: CoM vertical damping through the ground force");
     f.Number("feedforward_acceleration_filter_s", &S::feedforward_acceleration_filter_s,
              Closed(0.0, 1.0), "low-pass time constant of the desired joint acceleration");
     f.Number("feedforward_scale", &S::feedforward_scale, Closed(0.0, 2.0),
