@@ -63,7 +63,47 @@ lipwalk_stage(control DEPS lipwalk_lip lipwalk_adaptation lipwalk_ik lipwalk_tra
   lipwalk_estimation)
 lipwalk_stage(sim DEPS lipwalk_control lipwalk_robot lipwalk_config)
 lipwalk_stage(render DEPS lipwalk_sim glfw)
-lipwalk_stage(app DEPS lipwalk_sim lipwalk_render CLI11::CLI11)
+
+# The low-level API under the hardware backend (src/hardware/llapi_robot.cc): Agility's C library
+# when given its folder (lowlevelapi.h/.c and libartl/*.c, with Debian's libzstd in place of the
+# bundled zstd), else lipwalk's own stand-in of the same functions over the MuJoCo simulation of
+# Digit v3 (src/hardware/llapi_standin), so that the same backend is built and tested in CI.
+set(LIPWALK_LLAPI_DIR "" CACHE PATH
+  "Agility's llapi folder (lowlevelapi.h, lowlevelapi.c, libartl/); empty: the MuJoCo stand-in")
+if(LIPWALK_LLAPI_DIR)
+  if(NOT EXISTS "${LIPWALK_LLAPI_DIR}/lowlevelapi.h" OR NOT EXISTS "${LIPWALK_LLAPI_DIR}/lowlevelapi.c")
+    message(FATAL_ERROR "LIPWALK_LLAPI_DIR '${LIPWALK_LLAPI_DIR}': no lowlevelapi.h and lowlevelapi.c there")
+  endif()
+  enable_language(C)
+  file(GLOB llapi_artl_sources "${LIPWALK_LLAPI_DIR}/libartl/*.c")
+  if(NOT llapi_artl_sources)
+    message(FATAL_ERROR "LIPWALK_LLAPI_DIR '${LIPWALK_LLAPI_DIR}': no libartl/*.c")
+  endif()
+  find_path(ZSTD_INCLUDE_DIR zstd.h)
+  find_library(ZSTD_LIBRARY zstd)
+  if(NOT ZSTD_INCLUDE_DIR OR NOT ZSTD_LIBRARY)
+    message(FATAL_ERROR "libartl needs zstd: install Debian's libzstd-dev (scripts/install-deps.sh)")
+  endif()
+  add_library(lipwalk_llapi STATIC "${LIPWALK_LLAPI_DIR}/lowlevelapi.c" ${llapi_artl_sources})
+  set_target_properties(lipwalk_llapi PROPERTIES POSITION_INDEPENDENT_CODE ON)
+  target_compile_options(lipwalk_llapi PRIVATE -O2)
+  target_compile_definitions(lipwalk_llapi PRIVATE USE_SYSTEM_ZSTD=1)
+  target_include_directories(lipwalk_llapi PUBLIC "${LIPWALK_LLAPI_DIR}"
+    PRIVATE "${LIPWALK_LLAPI_DIR}/libartl" "${ZSTD_INCLUDE_DIR}")
+  target_link_libraries(lipwalk_llapi PUBLIC ${ZSTD_LIBRARY})
+  set(LIPWALK_LLAPI_STANDIN OFF)
+  message(STATUS "lipwalk: hardware backend over Agility's LLAPI in ${LIPWALK_LLAPI_DIR}")
+else()
+  add_library(lipwalk_llapi STATIC src/hardware/llapi_standin/lowlevelapi.cc)
+  target_compile_options(lipwalk_llapi PRIVATE -Wall -Wextra -Wpedantic)
+  target_include_directories(lipwalk_llapi PUBLIC
+    "${CMAKE_CURRENT_SOURCE_DIR}/src/hardware/llapi_standin" "${CMAKE_CURRENT_SOURCE_DIR}/src")
+  target_compile_definitions(lipwalk_llapi PUBLIC LIPWALK_LLAPI_STANDIN=1)
+  target_link_libraries(lipwalk_llapi PUBLIC lipwalk_sim)
+  set(LIPWALK_LLAPI_STANDIN ON)
+endif()
+lipwalk_stage(hardware DEPS lipwalk_control lipwalk_config lipwalk_llapi)
+lipwalk_stage(app DEPS lipwalk_sim lipwalk_render lipwalk_hardware CLI11::CLI11)
 
 add_library(lipwalk_core INTERFACE)
 target_link_libraries(lipwalk_core INTERFACE lipwalk_app)

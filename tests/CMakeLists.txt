@@ -14,6 +14,11 @@ file(GLOB test_stages LIST_DIRECTORIES true RELATIVE "${CMAKE_CURRENT_SOURCE_DIR
 foreach(stage ${test_stages})
   if(IS_DIRECTORY "${CMAKE_CURRENT_SOURCE_DIR}/${stage}")
     file(GLOB stage_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/${stage}/*_test.cc")
+    if(stage STREQUAL "hardware" AND NOT LIPWALK_LLAPI_STANDIN)
+      # They drive the MuJoCo stand-in through its own hooks; a build against Agility's library
+      # has a robot (or Agility's simulator) instead.
+      set(stage_sources "")
+    endif()
     if(stage_sources)
       set(target test_${stage})
       add_executable(${target} ${stage_sources})

@@ -17,6 +17,7 @@ void RegisterViewCommand(CLI::App& app);        // `view`              (cli_view
 void RegisterReportCommand(CLI::App& app);      // `report`            (cli_report.cc)
 void RegisterExperimentCommand(CLI::App& app);  // `experiment`        (cli_experiment.cc)
 void RegisterModelCommand(CLI::App& app);       // `model stand`       (cli_model.cc)
+void RegisterHardwareCommand(CLI::App& app);    // `hardware`          (cli_hardware.cc)
 
 // Runs `<python> <DataDir()>/scripts/<script> <args...>` (python: $LIPWALK_PYTHON, else
 // /usr/bin/python3) and returns its exit code. Throws RunError if the script or the interpreter

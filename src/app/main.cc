@@ -91,6 +91,7 @@ int main(int argc, char** argv) {
   lipwalk::app::RegisterReportCommand(app);
   lipwalk::app::RegisterExperimentCommand(app);
   lipwalk::app::RegisterModelCommand(app);
+  lipwalk::app::RegisterHardwareCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::Success& e) {
