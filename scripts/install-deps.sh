@@ -18,6 +18,7 @@ packages=(
   libglfw3-dev             # GLFW: OpenGL context/window for `lipwalk video` and `lipwalk view`
   ffmpeg                   # encodes `lipwalk video` frames to MP4, writes viewer screenshots
   xvfb                     # a virtual X display: video and viewer tests run headless under it
+  libzstd-dev              # zstd for Agility's libartl: `cmake -DLIPWALK_LLAPI_DIR=...` builds only
 )
 if [ "${LIPWALK_EXTRA_PACKAGES:-}" != "" ]; then
   # shellcheck disable=SC2206

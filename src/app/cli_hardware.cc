@@ -40,6 +40,7 @@ struct HardwareCliOptions {
 int RunHardwareCommand(const HardwareCliOptions& options) {
   const config::WalkConfig config = ResolveWalkConfig(options.config_path, options.overrides, 0.0);
   hardware::HardwareOptions run;
+  run.source = "--config '" + options.config_path + "'";
   run.llapi = options.llapi;
   run.dry_run = options.dry_run;
   run.duration_s = options.duration_s > 0.0 ? options.duration_s : config.sim.duration_s;

@@ -17,12 +17,13 @@ using Clock = std::chrono::steady_clock;
 
 void CheckRunnable(const config::WalkConfig& config, const HardwareOptions& options) {
   if (config.robot != robot::RobotKind::kDigitV3) {
-    throw InputError(std::string("--config: robot: ") + robot::RobotKindName(config.robot) +
+    throw InputError(options.source + ": robot: " + robot::RobotKindName(config.robot) +
                      "; the low-level API drives Digit v3 (robot: digit_v3)");
   }
   if (!options.dry_run && config.estimator == estimation::EstimatorKind::kTruth) {
     throw InputError(
-        "--config: estimator: truth is the simulator's state, which a robot does not give; use "
+        options.source +
+        ": estimator: truth is the simulator's state, which a robot does not give; use "
         "estimator: onboard or estimator: robot (Agility's own estimate)");
   }
   if (!(options.duration_s > 0.0)) {

@@ -4,7 +4,8 @@
 // the controller goes to damping mode too (the backend already sends the drives' damping); no
 // new observation this tick: the last torques are sent again (the controller steps only on new
 // samples); else Step() on the configuration's command schedule (its time from the first
-// observation) and Write(). A tick whose work exceeds max_tick_s is a fault (damping), counted.
+// observation) and Write(); until the controller's first step the robot only gets commands it
+// does not apply. A tick whose work exceeds max_tick_s is a fault (damping), counted.
 // The run ends after duration_s, at `stop` (SIGINT), or after a fault; it then sends damping for
 // end_damping_s so the robot is left in damping, not in whatever the last torques did.
 
@@ -22,6 +23,7 @@
 namespace lipwalk::hardware {
 
 struct HardwareOptions {
+  std::string source = "--config";  // names the configuration in error messages
   LlapiSettings llapi;
   double duration_s = 10.0;     // of the loop after connecting
   bool dry_run = false;         // read and print, command nothing (apply_command = false)

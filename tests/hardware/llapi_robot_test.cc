@@ -307,6 +307,19 @@ TEST_F(LlapiRobotTest, TheObservationsErrorFlagLeadsToDampingAndIsCounted) {
   ExpectLeftInDamping(LlapiSettings{});
 }
 
+TEST_F(LlapiRobotTest, ADryRunReadsButNeverHasACommandApplied) {
+  HardwareOptions options;
+  options.dry_run = true;
+  options.duration_s = 0.3;
+  options.out = stderr;
+  const HardwareReport report = RunHardware(HardwareConfig(), options);
+  EXPECT_EQ(report.ticks, 300);
+  EXPECT_GT(standin::CommandsReceived(), report.ticks);  // the stream was kept alive
+  EXPECT_EQ(standin::CommandsApplied(), 0);
+  EXPECT_EQ(report.controller_steps, 0);
+  EXPECT_EQ(report.fault, FaultCause::kNone);
+}
+
 TEST_F(LlapiRobotTest, NoRobotIsARunErrorNamingTheAddress) {
   standin::DropConnection(true);
   LlapiSettings settings;
