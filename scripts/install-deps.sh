@@ -22,6 +22,7 @@ packages=(
   python3-dev              # Python.h and the extension suffix for that module
   python3-distributed      # Dask's distributed scheduler: lipwalk.sweep on local or cluster workers
   python3-pytest           # the Python tests (tests/python, run by ctest)
+  libzstd-dev              # zstd for Agility's libartl: `cmake -DLIPWALK_LLAPI_DIR=...` builds only
 )
 if [ "${LIPWALK_EXTRA_PACKAGES:-}" != "" ]; then
   # shellcheck disable=SC2206
