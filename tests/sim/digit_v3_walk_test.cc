@@ -1,9 +1,7 @@
 // Digit v3 (closed chains, springs, toe-motor ankles) walked by the controller in closed loop, a
 // short version with the default sensor models: stand, step in place, then 0.1 m/s. It must not
-// fall, must hold its place stepping in place and go forward when told to, and its rods must stay
-// closed (MuJoCo's soft equality rows; the goal: under 1 mm). Its speed tracking does not
-// meet the 0.05 m/s yet (0.168 m/s measured for 0.1; docs/digit_v3.md), so only the
-// direction is checked here.
+// fall, must hold its place stepping in place and walk the command within the 0.05 m/s,
+// and its rods must stay closed (MuJoCo's soft equality rows; the goal: under 1 mm).
 
 #include <gtest/gtest.h>
 
@@ -21,7 +19,7 @@ TEST(DigitV3WalkTest, StepsInPlaceThenWalksATenthWithTheLoopsClosed) {
   ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s << " s";
   ASSERT_EQ(summary.segments.size(), 2u);
   EXPECT_NEAR(summary.segments[0].mean_vx_mps, 0.0, 0.05);
-  EXPECT_GT(summary.segments[1].mean_vx_mps, 0.0);
+  EXPECT_NEAR(summary.segments[1].mean_vx_mps, 0.1, 0.05);
   EXPECT_GT(summary.steps, 30);
   EXPECT_LT(summary.max_loop_closure_error_m, 1e-3);
   EXPECT_EQ(summary.counters.qp_failures, 0);
