@@ -20,7 +20,8 @@ int RequireId(const mjModel* model, mjtObj type, const std::string& name, const 
   return id;
 }
 
-JointIndex MakeJointIndex(const mjModel* model, const std::string& name, const std::string& path) {
+// A hinge joint's addresses, range and stiffness (a passive joint: no actuator).
+JointIndex HingeIndex(const mjModel* model, const std::string& name, const std::string& path) {
   JointIndex index;
   index.joint_id = RequireId(model, mjOBJ_JOINT, name, path, "joint");
   if (model->jnt_type[index.joint_id] != mjJNT_HINGE) {
@@ -28,9 +29,16 @@ JointIndex MakeJointIndex(const mjModel* model, const std::string& name, const s
   }
   index.qpos_address = model->jnt_qposadr[index.joint_id];
   index.dof_address = model->jnt_dofadr[index.joint_id];
-  index.actuator_id = RequireId(model, mjOBJ_ACTUATOR, name, path, "actuator");
   index.position_min_rad = model->jnt_range[2 * index.joint_id];
   index.position_max_rad = model->jnt_range[2 * index.joint_id + 1];
+  index.stiffness_Nm_per_rad = model->jnt_stiffness[index.joint_id];
+  return index;
+}
+
+// A motor's hinge: the actuator of the same name, its gear, joint-side limits.
+JointIndex MakeJointIndex(const mjModel* model, const std::string& name, const std::string& path) {
+  JointIndex index = HingeIndex(model, name, path);
+  index.actuator_id = RequireId(model, mjOBJ_ACTUATOR, name, path, "actuator");
   index.gear = model->actuator_gear[6 * index.actuator_id];
   index.torque_limit_Nm = index.gear * model->actuator_ctrlrange[2 * index.actuator_id + 1];
   const int numeric =
@@ -81,21 +89,6 @@ const RobotNames& NamesOf(RobotKind kind) {
                                    "torso/base/frame",
                                    "torso/base"};
   return kind == RobotKind::kDigitV3 ? digit_v3 : digit_like;
-}
-
-JointIndex MakePassiveIndex(const mjModel* model, const std::string& name,
-                            const std::string& path) {
-  JointIndex index;
-  index.joint_id = RequireId(model, mjOBJ_JOINT, name, path, "joint");
-  if (model->jnt_type[index.joint_id] != mjJNT_HINGE) {
-    throw InputError("model file '" + path + "': joint '" + name + "' must be a hinge");
-  }
-  index.qpos_address = model->jnt_qposadr[index.joint_id];
-  index.dof_address = model->jnt_dofadr[index.joint_id];
-  index.position_min_rad = model->jnt_range[2 * index.joint_id];
-  index.position_max_rad = model->jnt_range[2 * index.joint_id + 1];
-  index.stiffness_Nm_per_rad = model->jnt_stiffness[index.joint_id];
-  return index;
 }
 
 void FindClosures(const mjModel* m, std::vector<LoopClosure>* closures, std::vector<Rod>* rods,
@@ -181,7 +174,7 @@ RobotModel RobotModel::Load(const std::string& path) {
     }
     for (int j = 0; j < kPassiveJointsPerLeg; ++j) {
       if (names.passive[j] == nullptr) continue;
-      JointIndex passive = MakePassiveIndex(m, leg_prefix + names.passive[j], path);
+      JointIndex passive = HingeIndex(m, leg_prefix + names.passive[j], path);
       robot.passive_[kPassiveJointsPerLeg * s + j] = passive;
       ++robot.passive_count_;
       if (passive.stiffness_Nm_per_rad > 0.0) robot.springs_.push_back(passive);
