@@ -18,6 +18,7 @@ GravityCompensation::GravityCompensation(const robot::RobotModel& model)
     : model_(&model),
       residual_(Eigen::VectorXd::Zero(model.nv())),
       torque_(Eigen::VectorXd::Zero(model.nv())),
+      solver_(3 * static_cast<int>(model.closures().size())),
       point_jacobian_a_(3, model.nv()),
       point_jacobian_b_(3, model.nv()) {
   const mjModel& m = model.mj();
@@ -35,7 +36,9 @@ GravityCompensation::GravityCompensation(const robot::RobotModel& model)
   normal_matrix_ = Eigen::MatrixXd::Zero(closure_rows, closure_rows);
   lambda_ = Eigen::VectorXd::Zero(closure_rows);
   normal_rhs_ = Eigen::VectorXd::Zero(closure_rows);
-  solver_ = Eigen::LDLT<Eigen::MatrixXd>(closure_rows);
+  // LDLT(size) leaves its status unset, and moving or copying the solver reads it (UBSan): one
+  // factorization here sets it.
+  solver_.compute(Eigen::MatrixXd::Identity(closure_rows, closure_rows));
 }
 
 const Eigen::VectorXd& GravityCompensation::Compute(
