@@ -15,6 +15,7 @@
 #include <string>
 
 #include "../common/run_command.h"
+#include "../common/virtual_display.h"
 
 namespace lipwalk::app {
 namespace {
@@ -39,10 +40,6 @@ struct ExitCase {
 };
 
 void PrintTo(const ExitCase& c, std::ostream* os) { *os << "lipwalk " << c.args; }
-
-std::string FindOnPath(const std::string& program) {
-  return RunCommand("command -v " + program).out.empty() ? std::string() : program;
-}
 
 bool PlottingAvailable() {
   return RunCommand("/usr/bin/python3 -c 'import matplotlib, numpy'").exit_code == 0;
@@ -71,18 +68,15 @@ class ExitCodeTest : public ::testing::TestWithParam<ExitCase> {
 
 TEST_P(ExitCodeTest, FollowsTheRule) {
   const ExitCase& c = GetParam();
-  std::string prefix;  // how the binary is started
+  lipwalk::testing::VirtualDisplay display;  // stopped when the test ends
   if (c.needs == Needs::kDisplay) {
-    const char* display = std::getenv("DISPLAY");
-    if (display == nullptr || *display == '\0') {
-      if (FindOnPath("xvfb-run").empty()) GTEST_SKIP() << "no DISPLAY and no xvfb-run";
-      prefix = "xvfb-run -a -s '-screen 0 1280x1024x24' ";
-    }
+    const std::string problem = display.Start();
+    if (!problem.empty()) GTEST_SKIP() << problem;
   }
   if (c.needs == Needs::kPlotting && !PlottingAvailable()) {
     GTEST_SKIP() << "/usr/bin/python3 lacks matplotlib/numpy";
   }
-  const std::string binary = prefix + LIPWALK_BINARY + " ";
+  const std::string binary = std::string(LIPWALK_BINARY) + " ";
   if (!c.setup.empty()) {
     const CommandOutcome setup = RunCommand(binary + Replace(c.setup, "{tmp}", tmp_.string()));
     ASSERT_EQ(setup.exit_code, kOk) << setup.err;

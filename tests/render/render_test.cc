@@ -7,11 +7,9 @@
 // stops it at the end; without Xvfb or ffmpeg installed the tests that need them are skipped.
 
 #include <gtest/gtest.h>
-#include <poll.h>
-#include <signal.h>
-#include <sys/wait.h>
 #include <unistd.h>
 #include "../common/run_command.h"
+#include "../common/virtual_display.h"
 
 #include <algorithm>
 #include <cstdio>
@@ -52,55 +50,7 @@ class TempDir {
   fs::path path_;
 };
 
-// A virtual X display for the suite, if the environment has none.
-class VirtualDisplay {
- public:
-  // Returns "" on success, else why there is no display.
-  std::string Start() {
-    const char* display = std::getenv("DISPLAY");
-    if (display != nullptr && display[0] != '\0') return "";
-    const std::string xvfb = FindOnPath("Xvfb");
-    if (xvfb.empty()) return "Xvfb is not installed (Debian package xvfb) and DISPLAY is unset";
-    int fds[2];
-    if (pipe(fds) != 0) return "pipe failed";
-    pid_ = fork();
-    if (pid_ < 0) return "fork failed";
-    if (pid_ == 0) {
-      close(fds[0]);
-      const std::string fd = std::to_string(fds[1]);
-      execl(xvfb.c_str(), "Xvfb", "-displayfd", fd.c_str(), "-screen", "0", "1280x1024x24",
-            "-nolisten", "tcp", static_cast<char*>(nullptr));
-      _exit(127);
-    }
-    close(fds[1]);
-    // Xvfb writes the display number it chose once it accepts connections.
-    std::string number;
-    pollfd ready{fds[0], POLLIN, 0};
-    while (poll(&ready, 1, 10000) > 0) {
-      char c = 0;
-      if (read(fds[0], &c, 1) != 1 || c == '\n') break;
-      number += c;
-    }
-    close(fds[0]);
-    if (number.empty()) {
-      Stop();
-      return "Xvfb did not start";
-    }
-    setenv("DISPLAY", (":" + number).c_str(), 1);
-    return "";
-  }
-  void Stop() {
-    if (pid_ > 0) {
-      kill(pid_, SIGTERM);
-      waitpid(pid_, nullptr, 0);
-      pid_ = -1;
-      unsetenv("DISPLAY");
-    }
-  }
-
- private:
-  pid_t pid_ = -1;
-};
+using lipwalk::testing::VirtualDisplay;
 
 class RenderCli : public ::testing::Test {
  protected:
