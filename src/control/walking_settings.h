@@ -44,7 +44,8 @@ struct GaitSettings {
     f.Number("step_time_s", &S::step_time_s, Closed(0.2, 0.6), "step duration T");
     f.Number("step_width_m", &S::step_width_m, Closed(0.1, 0.4), "nominal step width");
     f.Number("com_height_m", &S::com_height_m, Closed(0.6, 1.1), "LIP height z0");
-    f.Number("swing_clearance_m", &S::swing_clearance_m, Closed(0.02, 0.25), "swing apex");
+    f.Number("swing_clearance_m", &S::swing_clearance_m, Closed(0.02, 0.25),
+             "swing apex above the higher of lift-off and landing");
     f.Number("landing_depth_m", &S::landing_depth_m, Closed(0.0, 0.03),
              "swing target below the stance foot");
     f.Number("touchdown_min_phase", &S::touchdown_min_phase, Closed(0.3, 1.0),

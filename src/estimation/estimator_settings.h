@@ -40,6 +40,14 @@ struct EstimatorSettings {
   double foot_half_length_m = 0.1;
   // A foot's odometry is used once it has been in contact this long (the impact passes).
   double odometry_settle_s = 0.01;
+  // How much older the odometry is than the accelerometer: joint rates differentiated from
+  // encoders lag half a sample (0.5 ms at 1 kHz) plus their low pass (1 ms in the default
+  // sensor model, world.sensors.joint_velocity_filter_s). 0 for rates read from the drives.
+  double odometry_delay_s = 0.0015;
+  // A foot's odometry is dropped when its squared Mahalanobis distance from the prediction is
+  // above this (chi-square, 3 degrees of freedom; 16.3 is its 99.9 % point): a slipping foot,
+  // or one the load estimate calls loaded while it is not.
+  double odometry_gate_chi2 = 16.3;
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -62,6 +70,10 @@ struct EstimatorSettings {
              "odometry noise += the foot's tilting rate x this");
     f.Number("odometry_settle_s", &S::odometry_settle_s, Closed(0.0, 0.2),
              "a foot's odometry is used this long after its touchdown");
+    f.Number("odometry_delay_s", &S::odometry_delay_s, Closed(0.0, 0.01),
+             "how much older the joint rates (odometry) are than the accelerometer");
+    f.Number("odometry_gate_chi2", &S::odometry_gate_chi2, Closed(0.1, 1e9),
+             "a foot's odometry is dropped above this squared Mahalanobis distance");
     f.Invariant(
         "contact_off_load_fraction",
         [](const S& s) { return s.contact_off_load_fraction <= s.contact_on_load_fraction; },

@@ -107,8 +107,11 @@ const StateEstimate& StateEstimator::Update(const control::Measurement& m) {
     const Eigen::Vector3d odometry_W = qvel_.head<3>() - foot_velocity_W;
     const double rolling_mps = foot_rate_W.head<2>().norm() * settings_.foot_half_length_m;
     const double sigma_mps = std::hypot(settings_.leg_odometry_noise_mps, rolling_mps);
-    filter_.Correct(odometry_W, sigma_mps);
-    odometry_velocity_W_ += odometry_W;
+    if (!filter_.Correct(odometry_W, sigma_mps, settings_.odometry_delay_s,
+                         settings_.odometry_gate_chi2)) {
+      ++odometry_rejections_;
+    }
+    odometry_velocity_W_ += odometry_W;  // the raw odometry, gated or not (scored alone)
     ++odometry_feet_;
   }
   if (odometry_feet_ > 0) odometry_velocity_W_ /= odometry_feet_;

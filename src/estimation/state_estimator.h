@@ -61,6 +61,8 @@ class StateEstimator {
   // many feet gave it (0: prediction only).
   const Eigen::Vector3d& odometry_velocity_W() const { return odometry_velocity_W_; }
   int odometry_feet() const { return odometry_feet_; }
+  // Feet's odometry measurements dropped by the gate since the start.
+  long odometry_rejections() const { return odometry_rejections_; }
 
  private:
   void Initialize(const control::Measurement& m, const Eigen::Matrix3d& R_WB);
@@ -81,6 +83,7 @@ class StateEstimator {
   std::array<double, 2> contact_time_s_{0.0, 0.0};  // how long each foot has been in contact
   Eigen::Vector3d odometry_velocity_W_ = Eigen::Vector3d::Zero();
   int odometry_feet_ = 0;
+  long odometry_rejections_ = 0;
   StateEstimate onboard_;
   StateEstimate other_;  // truth or robot
   const StateEstimate* used_ = &onboard_;

@@ -94,6 +94,8 @@ void EstimationScore::AfterTick(const TickContext& tick) {
     velocity_sq_sum_ += velocity_error.squaredNorm();
     horizontal_sq_sum_ += velocity_error.head<2>().squaredNorm();
     used_sq_sum_ += (estimator.used().linear_velocity_W - truth->linear_velocity_W).squaredNorm();
+    odometry_measurements_ += estimator.odometry_feet();
+    odometry_rejections_ = estimator.odometry_rejections();
     if (estimator.odometry_feet() > 0) {
       odometry_sq_sum_ +=
           (estimator.odometry_velocity_W() - truth->linear_velocity_W).squaredNorm();
@@ -132,6 +134,8 @@ EstimationResult EstimationScore::Result() const {
   if (odometry_samples_ > 0) {
     r.odometry_velocity_rmse_mps = std::sqrt(odometry_sq_sum_ / odometry_samples_);
   }
+  r.odometry_measurements = odometry_measurements_;
+  r.odometry_rejections = odometry_rejections_;
   r.position_drift_m = last_error_W_.head<2>().norm();
   r.max_position_drift_m = max_drift_m_;
   r.vertical_drift_m = last_error_W_.z();

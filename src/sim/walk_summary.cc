@@ -75,6 +75,8 @@ std::string SummaryJson(const WalkSummary& summary) {
                         {"horizontal_velocity_rmse_mps", e.horizontal_velocity_rmse_mps},
                         {"used_velocity_rmse_mps", e.used_velocity_rmse_mps},
                         {"odometry_velocity_rmse_mps", e.odometry_velocity_rmse_mps},
+                        {"odometry_measurements", e.odometry_measurements},
+                        {"odometry_rejections", e.odometry_rejections},
                         {"position_drift_m", e.position_drift_m},
                         {"max_position_drift_m", e.max_position_drift_m},
                         {"vertical_drift_m", e.vertical_drift_m},

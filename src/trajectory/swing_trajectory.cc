@@ -30,8 +30,9 @@ SwingSample SwingTrajectory::Evaluate(double t_s) const {
   // the apex is the maximum (for a clearance above both ends) and the profile is C2 across it.
   const double start_z = liftoff_W.z();
   const bool rising = s < 0.5;
-  const double from_z = rising ? start_z : clearance_m;
-  const double to_z = rising ? clearance_m : landing_z_m;
+  const double apex_z = ApexZ();
+  const double from_z = rising ? start_z : apex_z;
+  const double to_z = rising ? apex_z : landing_z_m;
   const std::array<double, 6> vertical = {from_z, from_z, from_z, to_z, to_z, to_z};
   const double sigma = rising ? 2.0 * s : 2.0 * s - 1.0;
   const double dsigma_dt = 2.0 * ds_dt;

@@ -17,6 +17,7 @@
 // Nothing here allocates.
 
 #include <Eigen/Core>
+#include <algorithm>
 
 #include <array>
 #include <cstddef>
@@ -82,7 +83,9 @@ struct SwingSample {
 struct SwingTrajectory {
   Eigen::Vector3d liftoff_W = Eigen::Vector3d::Zero();    // the sole where the swing starts
   Eigen::Vector2d target_xy_W = Eigen::Vector2d::Zero();  // where it lands [u_x, u_y]
-  // Height of the sole above the floor at mid-swing (s = 1/2), where the vertical velocity is 0.
+  // Height of the sole at mid-swing (s = 1/2, where the vertical velocity is 0) above the higher
+  // of its lift-off and landing heights: relative, so that the swing is the same on a step or a
+  // slope, and in an estimated frame whose height drifts.
   double clearance_m = 0.1;
   // Height of the sole at touchdown: a little below the floor (e.g. -3 mm) so that the foot is
   // sure to make contact even when the stance leg sags, reached with zero vertical velocity.
@@ -93,6 +96,8 @@ struct SwingTrajectory {
   // is treated as the lift-off instant, and a duration below kMinSwingDuration_s as a swing that
   // has already landed.
   SwingSample Evaluate(double t_s) const;
+  // The sole's height at mid-swing, in W.
+  double ApexZ() const { return std::max(liftoff_W.z(), landing_z_m) + clearance_m; }
   // The phase s = t / T clamped to [0, 1], with the conventions of Evaluate.
   double Phase(double t_s) const;
 };

@@ -130,10 +130,33 @@ TEST(SwingTrajectoryTest, StartsAtLiftoffAndLandsOnTargetAtRest) {
   EXPECT_LT(swing.Evaluate(swing.duration_s - 0.1 * dt).velocity_W.norm(), 0.02 * near_end);
 }
 
+// The clearance is relative: the same swing raised by h (a step, or an estimated frame whose
+// height has drifted) is the same curve raised by h; onto a higher landing, the apex is above it.
+TEST(SwingTrajectoryTest, IsTheSameCurveInAFrameRaisedByAnyHeight) {
+  const SwingTrajectory swing = TypicalSwing();
+  for (double h : {-0.2, 0.05, 0.3}) {
+    SwingTrajectory raised = swing;
+    raised.liftoff_W.z() += h;
+    raised.landing_z_m += h;
+    for (int i = 0; i <= 40; ++i) {
+      const double t = swing.duration_s * i / 40.0;
+      const SwingSample a = swing.Evaluate(t);
+      const SwingSample b = raised.Evaluate(t);
+      EXPECT_NEAR(b.position_W.z() - a.position_W.z(), h, 1e-12) << "t = " << t;
+      EXPECT_LT((b.position_W.head<2>() - a.position_W.head<2>()).norm(), 1e-15);
+      EXPECT_LT((b.velocity_W - a.velocity_W).norm(), 1e-9);
+    }
+  }
+  SwingTrajectory step_up = swing;
+  step_up.landing_z_m = 0.05;
+  EXPECT_NEAR(step_up.Evaluate(0.5 * swing.duration_s).position_W.z(), 0.05 + swing.clearance_m,
+              1e-15);
+}
+
 TEST(SwingTrajectoryTest, ReachesTheApexAtMidSwingAndNeverAboveIt) {
   const SwingTrajectory swing = TypicalSwing();
   const SwingSample apex = swing.Evaluate(0.5 * swing.duration_s);
-  EXPECT_NEAR(apex.position_W.z(), swing.clearance_m, 1e-15);
+  EXPECT_NEAR(apex.position_W.z(), swing.liftoff_W.z() + swing.clearance_m, 1e-15);
   EXPECT_NEAR(apex.velocity_W.z(), 0.0, 1e-12);
   // Horizontally the foot is half way at mid-swing (the smoothstep is symmetric).
   const Eigen::Vector2d half_way = 0.5 * (swing.liftoff_W.head<2>() + swing.target_xy_W);
@@ -143,7 +166,7 @@ TEST(SwingTrajectoryTest, ReachesTheApexAtMidSwingAndNeverAboveIt) {
   for (int i = 1; i <= 400; ++i) {
     const double t = swing.duration_s * i / 400.0;
     const double z = swing.Evaluate(t).position_W.z();
-    EXPECT_LE(z, swing.clearance_m + 1e-15);
+    EXPECT_LE(z, swing.ApexZ() + 1e-15);
     // Monotone up to the apex, then down: no dip that could scuff the floor.
     if (t <= 0.5 * swing.duration_s) {
       EXPECT_GE(z, previous_z - 1e-15) << "t = " << t;
