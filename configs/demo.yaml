@@ -67,7 +67,7 @@ gait:                               # step timing and geometry
   step_time_s: 0.3                  # step duration T; [0.2, 0.6]
   step_width_m: 0.22                # nominal step width; [0.1, 0.4]
   com_height_m: 0.95                # LIP height z0; [0.6, 1.1]
-  swing_clearance_m: 0.09           # swing apex; [0.02, 0.25]
+  swing_clearance_m: 0.09           # swing apex above the higher of lift-off and landing; [0.02, 0.25]
   landing_depth_m: 0.003            # swing target below the stance foot; [0, 0.03]
   touchdown_min_phase: 0.95         # earliest switch on contact, x T; [0.3, 1]
   late_touchdown_phase: 1.3         # switch anyway, x T; [1, 2]
@@ -76,6 +76,7 @@ gait:                               # step timing and geometry
   stand_s: 1                        # balance before stepping; [0, 10]
   step_in_place_s: 2                # stepping in place before the command; [0, 30]
   turn_lookahead_steps: 0.5         # turning: steps planned in the heading of touchdown + this x T; [0, 2]
+  arm_swing_rad_per_m: 2            # shoulder pitch against the same-side leg, per metre of swing-foot lead; [0, 5]
 footstep:                           # footstep controller
   sagittal: {adapt: true}           # neural regulator on the sagittal plane
   frontal: {adapt: true}            # neural regulator on the frontal plane
@@ -124,7 +125,7 @@ pd:                                 # joint reference and PD: kp [0, 5000] Nm/ra
   feedforward_acceleration_filter_s: 0.01  # low-pass time constant of the desired joint acceleration; [0, 1]
   feedforward_scale: 1              # factor on the feed-forward torque; [0, 2]
   damping_mode_kd_Nms_per_rad: 20   # joint damping after a fall or a fault; [0, 500]
-estimator: truth                    # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot
+estimator: onboard                  # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot
 estimation:                         # the onboard state estimator
   contact_on_load_fraction: 0.4     # contact starts above this vertical leg load, x weight; [0.01, 1]
   contact_off_load_fraction: 0.2    # contact ends below this vertical leg load, x weight; [0, 1]
@@ -135,3 +136,5 @@ estimation:                         # the onboard state estimator
   leg_odometry_noise_mps: 0.05      # filter's leg odometry velocity noise, std; [1e-04, 10]
   foot_half_length_m: 0.1           # odometry noise += the foot's tilting rate x this; [0, 0.5]
   odometry_settle_s: 0.01           # a foot's odometry is used this long after its touchdown; [0, 0.2]
+  odometry_delay_s: 0.0015          # how much older the joint rates (odometry) are than the accelerometer; [0, 0.01]
+  odometry_gate_chi2: 16.3          # a foot's odometry is dropped above this squared Mahalanobis distance; [0.1, 1000000000]

@@ -29,7 +29,7 @@ def main():
                 "sim.duration_s": 12 if args.quick else 30, "sim.seed": seed,
                 "command": "[{t_s: 0}, {t_s: 3, vx_mps: 0.2}]", "sim.stop_at_end_s": 0,
                 "regulator.learning_rate": rate,
-                "world.sensors": "{encoder_noise_rad: 1e-3, imu_tilt_noise_rad: 2e-3}"})
+                "world.sensors": "{encoder_noise_rad: 2e-4, imu_tilt_noise_rad: 2e-3}"})
             cases.append({"name": f"rate {rate} seed {seed}", "info": {"rate": rate},
                           "config": config})
     client = None

@@ -1,5 +1,7 @@
 #include "control/task_references.h"
 
+#include <cmath>
+
 #include <Eigen/Geometry>
 
 namespace lipwalk::control {
@@ -39,6 +41,7 @@ void TaskReferences::FillStanding(const Standing& state, double heading_rad, dou
   targets->stance = robot::Side::kLeft;
   targets->com_position_W = state.com_W;
   targets->com_velocity_W.setZero();
+  targets->arm_swing_rad = 0.0;
 }
 
 void TaskReferences::FillStepping(const Stepping& state, double heading_rad, double yaw_rate_radps,
@@ -65,6 +68,12 @@ void TaskReferences::FillStepping(const Stepping& state, double heading_rad, dou
   }
   targets->swing_position_W = sample.position_W;
   swing_reference_W_ = sample.position_W;
+  // The arm on the swing leg's side goes back as that leg goes forward, the other arm forward.
+  const double lead_m = (sample.position_W - state.stance_foot_W)
+                            .head<2>()
+                            .dot(Eigen::Vector2d(std::cos(heading_rad), std::sin(heading_rad)));
+  const double swing_arm_rad = -gait_.arm_swing_rad_per_m * lead_m;
+  targets->arm_swing_rad = state.stance == robot::Side::kLeft ? -swing_arm_rad : swing_arm_rad;
   targets->swing_velocity_W = sample.velocity_W;
   targets->swing_orientation_W = HeadingOrientation(state.touchdown_heading_rad);
 }

@@ -37,6 +37,11 @@ struct GaitSettings {
   // The CoM velocity keeps its world direction through a stance while the heading turns: plan in
   // the heading half a step past touchdown (the mean heading of the next stance).
   double turn_lookahead_steps = 0.5;
+  // Arm swing: each arm's shoulder pitch moves against the leg on its side, by this much per
+  // metre of the swing foot's lead over the stance foot (heading frame), so that the arms' yaw
+  // momentum offsets the swing leg's instead of the stance foot's friction (at 1 m/s the stance
+  // foot twisted up to 0.5 rad a step without it). 0: arms held.
+  double arm_swing_rad_per_m = 2.0;
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -61,6 +66,8 @@ struct GaitSettings {
              "stepping in place before the command");
     f.Number("turn_lookahead_steps", &S::turn_lookahead_steps, Closed(0.0, 2.0),
              "turning: steps planned in the heading of touchdown + this x T");
+    f.Number("arm_swing_rad_per_m", &S::arm_swing_rad_per_m, Closed(0.0, 5.0),
+             "shoulder pitch against the same-side leg, per metre of swing-foot lead");
   }
 };
 
@@ -262,8 +269,8 @@ struct WalkingSettings {
   adaptation::RegulatorConfig regulator = WalkingRegulatorDefaults();
   ik::IkSettings ik;
   PdSettings pd;
-  // truth until the onboard estimate passes every acceptance run (docs/estimation.md).
-  estimation::EstimatorKind estimator = estimation::EstimatorKind::kTruth;
+  // What the robot's sensors give (docs/estimation.md): every acceptance run passes on it.
+  estimation::EstimatorKind estimator = estimation::EstimatorKind::kOnboard;
   estimation::EstimatorSettings estimation;
 
   template <class Fields>

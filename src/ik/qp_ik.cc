@@ -58,6 +58,10 @@ struct QpInverseKinematics::WalkingSets {
       com->set_gain(2, settings.com_height.gain_per_s);
     }
     posture.set_arm_weight(settings.arm_posture.weight, settings.arm_posture.gain_per_s);
+    nominal_qpos = posture.target_qpos();
+    posture_target_qpos = nominal_qpos;
+    left_shoulder_pitch = model.arm(Side::kLeft, robot::kShoulderPitch).qpos_address;
+    right_shoulder_pitch = model.arm(Side::kRight, robot::kShoulderPitch).qpos_address;
     // Closed chains (Digit v3): each rod's end stays on the link it drives.
     for (const robot::LoopClosure& c : model.closures()) {
       closures.push_back(std::make_unique<PointCoincidenceConstraint>(
@@ -99,6 +103,10 @@ struct QpInverseKinematics::WalkingSets {
     const Side stance = targets.stance;
     const Side swing = robot::Other(stance);
     torso.set_target(targets.torso_orientation_W, targets.torso_angular_velocity_W);
+    posture_target_qpos = nominal_qpos;  // same size: no allocation
+    posture_target_qpos(left_shoulder_pitch) += targets.arm_swing_rad;
+    posture_target_qpos(right_shoulder_pitch) -= targets.arm_swing_rad;
+    posture.set_target_qpos(posture_target_qpos);
     stance_contact.set_site(model->sole_site(stance));
     if (targets.double_support) {
       com_standing.set_target(targets.com_position_W, targets.com_velocity_W);
@@ -124,6 +132,10 @@ struct QpInverseKinematics::WalkingSets {
   FrameOrientationTask swing_orientation;
   DampingTask damping;
   JointPostureTask posture;
+  Eigen::VectorXd nominal_qpos;         // the posture's target without arm swing
+  Eigen::VectorXd posture_target_qpos;  // with it, this tick
+  int left_shoulder_pitch = -1;         // qpos addresses
+  int right_shoulder_pitch = -1;
   FrameContactConstraint stance_contact;
   FrameContactConstraint other_contact;
   PassiveJointConstraint passive_ankle;

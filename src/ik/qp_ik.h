@@ -80,6 +80,9 @@ struct IkTargets {
   Eigen::Vector3d swing_position_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d swing_velocity_W = Eigen::Vector3d::Zero();
   Eigen::Quaterniond swing_orientation_W = Eigen::Quaterniond::Identity();
+  // Arm swing: the posture target of the left shoulder pitch is raised by this (arm forward),
+  // the right one's lowered by it.
+  double arm_swing_rad = 0.0;
 };
 
 struct IkResult {

@@ -577,7 +577,7 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
             "are: step_time_s, step_width_m, com_height_m, swing_clearance_m, landing_depth_m, "
             "touchdown_min_phase, late_touchdown_phase, swing_target_freeze_phase, "
             "swing_horizontal_finish_phase, stand_s, "
-            "step_in_place_s, turn_lookahead_steps");
+            "step_in_place_s, turn_lookahead_steps, arm_swing_rad_per_m");
   EXPECT_EQ(error("sim.duration_s=abc"), "--set: sim.duration_s: expected a number, got \"abc\"");
   EXPECT_EQ(error("sim.duration_s=0"), "--set: sim.duration_s: 0 is out of range (0, 3600]");
   EXPECT_EQ(error("gait"), "--set: expected key.path=value, got \"gait\"");

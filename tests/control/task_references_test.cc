@@ -65,6 +65,45 @@ TEST(TaskReferencesTest, TheSwingApexIsTheClearance) {
   EXPECT_NEAR(apex, gait.swing_clearance_m, 0.01);
 }
 
+// Arm swing: the arm on the swing leg's side goes back while that foot is ahead of the stance
+// foot (along the heading) and forward while it is behind; the other arm mirrors it; standing,
+// and with no gain, the arms are held.
+TEST(TaskReferencesTest, TheArmsSwingAgainstTheLegs) {
+  GaitSettings gait;
+  gait.arm_swing_rad_per_m = 2.0;
+  const double heading = 0.3;
+  const Eigen::Vector2d ahead(std::cos(heading), std::sin(heading));
+  for (robot::Side stance : {robot::Side::kLeft, robot::Side::kRight}) {
+    TaskReferences::Stepping state = StateAt(0.0);
+    state.stance = stance;
+    TaskReferences references(gait);
+    // Lift-off 0.25 m behind the stance foot, landing 0.3 m ahead of it.
+    const Eigen::Vector3d behind_W =
+        state.stance_foot_W - 0.25 * Eigen::Vector3d(ahead.x(), ahead.y(), 0.0);
+    references.StartSwing(behind_W, gait.step_time_s);
+    references.SetLanding(state.stance_foot_W, Eigen::Rotation2Dd(heading).toRotationMatrix(),
+                          Eigen::Vector2d(0.3, 0.0));
+    // arm_swing_rad raises the left shoulder: with the right leg swinging (left stance) it is
+    // +gain x lead, with the left leg swinging -gain x lead.
+    const double sign = stance == robot::Side::kLeft ? 1.0 : -1.0;
+    ik::IkTargets targets;
+    references.FillStepping(state, heading, 0.0, &targets);
+    EXPECT_NEAR(targets.arm_swing_rad, sign * 2.0 * -0.25, 1e-9);
+    state.swing_time_s = gait.step_time_s;
+    references.FillStepping(state, heading, 0.0, &targets);
+    EXPECT_NEAR(targets.arm_swing_rad, sign * 2.0 * 0.3, 1e-9);
+    references.FillStanding({Eigen::Vector3d(0.0, 0.0, 0.95)}, heading, 0.0, &targets);
+    EXPECT_EQ(targets.arm_swing_rad, 0.0);
+  }
+  const GaitSettings held;  // the struct's own default
+  TaskReferences references(held);
+  references.StartSwing(Eigen::Vector3d(-0.3, 0.1, 0.0), held.step_time_s);
+  ik::IkTargets targets;
+  targets.arm_swing_rad = 1.0;
+  references.FillStepping(StateAt(0.0), 0.0, 0.0, &targets);
+  EXPECT_EQ(targets.arm_swing_rad, held.arm_swing_rad_per_m * -0.3);
+}
+
 TEST(TaskReferencesTest, CoMTorsoAndLandingOrientationFollowTheirReferences) {
   const GaitSettings gait;
   TaskReferences references(gait);

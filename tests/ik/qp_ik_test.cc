@@ -385,6 +385,31 @@ TEST_P(SingleSupportTest, PassiveStanceAnkleKeepsItsMeasuredVelocity) {
   EXPECT_GT(std::abs(result.qvel_desired(pitch) - 0.3), 1e-3);
 }
 
+// Arm swing moves the shoulder pitch posture targets: from the stand pose (where the posture
+// task is at rest) the left shoulder's qdot_d takes the sign of arm_swing_rad, the right one's
+// the opposite, at the posture gain times the offset when nothing else competes for the arms.
+TEST_P(SingleSupportTest, ArmSwingMovesTheShouldersApart) {
+  const RobotModel& model = Model();
+  const Side stance = GetParam();
+  const int left = model.arm(Side::kLeft, robot::kShoulderPitch).dof_address;
+  const int right = model.arm(Side::kRight, robot::kShoulderPitch).dof_address;
+  Kinematics kinematics(model);
+  QpInverseKinematics ik(model, Settings());
+  kinematics.Update(StandQpos(), Eigen::VectorXd::Zero(model.nv()));
+  IkTargets targets = TargetsAtCurrentPose(kinematics, stance, false);
+  const Eigen::VectorXd held = ik.Solve(kinematics, targets, StandQpos()).qvel_desired;
+  EXPECT_NEAR(held(left), 0.0, 1e-6);
+  EXPECT_NEAR(held(right), 0.0, 1e-6);
+  for (double swing_rad : {0.2, -0.3}) {
+    targets.arm_swing_rad = swing_rad;
+    const IkResult& result = ik.Solve(kinematics, targets, StandQpos());
+    ASSERT_EQ(result.status, qp::QpStatus::kSolved);
+    const double expected = Settings().arm_posture.gain_per_s * swing_rad;
+    EXPECT_NEAR(result.qvel_desired(left), expected, 0.05 * std::abs(expected)) << swing_rad;
+    EXPECT_NEAR(result.qvel_desired(right), -expected, 0.05 * std::abs(expected)) << swing_rad;
+  }
+}
+
 INSTANTIATE_TEST_SUITE_P(BothStances, SingleSupportTest,
                          ::testing::Values(Side::kLeft, Side::kRight), SideLabel);
 

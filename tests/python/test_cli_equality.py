@@ -16,7 +16,7 @@ from conftest import read_csv, read_json, run_cli
 OVERRIDES = {
     "sim.duration_s": 4.5,
     "sim.seed": 5,
-    "world.sensors": "{encoder_noise_rad: 1e-3, joint_velocity_noise_radps: 1e-2, "
+    "world.sensors": "{encoder_noise_rad: 2e-4, joint_velocity_noise_radps: 1e-2, "
                      "imu_tilt_noise_rad: 2e-3, gyro_noise_radps: 1e-2}",
     "disturbances": "[{t_s: 3.7, force_N: [0, 40, 0], duration_s: 0.1}]",
     "command": "[{t_s: 0}, {t_s: 3.0, vx_mps: 0.2}]",

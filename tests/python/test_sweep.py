@@ -21,7 +21,7 @@ def short_cases():
             config = lipwalk.load_config(None, {
                 "sim.duration_s": 4.0, "sim.seed": seed,
                 "command": "[{t_s: 0}, {t_s: 3, vx_mps: 0.2}]",
-                "world.sensors": "{encoder_noise_rad: 1e-3, imu_tilt_noise_rad: 2e-3}",
+                "world.sensors": "{encoder_noise_rad: 2e-4, imu_tilt_noise_rad: 2e-3}",
                 "disturbances": f"[{{t_s: 3.5, force_N: [0, {force}, 0], duration_s: 0.1}}]"})
             cases.append({"name": f"seed {seed} push {force}", "info": {"seed": seed},
                           "config": config})

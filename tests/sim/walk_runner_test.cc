@@ -208,9 +208,10 @@ TEST(WalkRunnerTest, SagittalAdaptationReducesTheSteadySpeedError) {
 // The envelope (issue acceptance, shortened: scripts/acceptance.sh walks configs/
 // envelope-ramp.yaml): each command reached at the controller's rate limit from stepping in
 // place, then walked; the mean velocity over the last 6 s (the runner's, in the heading frame)
-// within 0.05 m/s of the command, and the yaw rate within 10 %. On the onboard estimator except 1.0 m/s forward, the edge of the envelope on the true state: there the
-// stance foot slips (README, "Speed envelope") and the leg odometry with it, and the robot falls
-// on the onboard estimate (docs/estimation.md, "Limits").
+// within 0.05 m/s of the command, and the yaw rate within 10 %. On the onboard estimator (the
+// default) except 1.0 m/s forward, on the true state: straight from stepping in place to 1.0 m/s
+// the onboard walk falls at 7.6 s (the acceptance's ramp, 20 s at 0.5 m/s first, walks it;
+// docs/estimation.md, "Limits").
 struct EnvelopeCase {
   const char* name;
   double vx_mps;
