@@ -59,8 +59,8 @@ void VelocityFilter::Predict(const Eigen::Matrix3d& R_WB, const Eigen::Vector3d&
   Record();
 }
 
-bool VelocityFilter::Correct(const Eigen::Vector3d& velocity_W, double sigma_mps,
-                             double delay_s, double gate_chi2) {
+bool VelocityFilter::Correct(const Eigen::Vector3d& velocity_W, double sigma_mps, double delay_s,
+                             double gate_chi2) {
   // H = [I 0]: the innovation covariance is P's velocity block plus the measurement noise.
   Eigen::Matrix3d S = P_.topLeftCorner<3, 3>();
   S.diagonal().array() += sigma_mps * sigma_mps;
@@ -77,7 +77,8 @@ bool VelocityFilter::Correct(const Eigen::Vector3d& velocity_W, double sigma_mps
   // The kept velocities take the same correction: the next delayed innovation must not see this
   // one's error again.
   for (int k = 0; k < history_size_; ++k) {
-    history_velocity_W_[(history_head_ - k + kHistoryTicks) % kHistoryTicks] += correction.head<3>();
+    history_velocity_W_[(history_head_ - k + kHistoryTicks) % kHistoryTicks] +=
+        correction.head<3>();
   }
   // Joseph form keeps P symmetric and positive.
   Covariance IKH = Covariance::Identity();

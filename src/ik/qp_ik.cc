@@ -62,6 +62,8 @@ struct QpInverseKinematics::WalkingSets {
     posture_target_qpos = nominal_qpos;
     left_shoulder_pitch = model.arm(Side::kLeft, robot::kShoulderPitch).qpos_address;
     right_shoulder_pitch = model.arm(Side::kRight, robot::kShoulderPitch).qpos_address;
+    left_forward_sign = model.arm_forward_sign(Side::kLeft);
+    right_forward_sign = model.arm_forward_sign(Side::kRight);
     // Closed chains (Digit v3): each rod's end stays on the link it drives.
     for (const robot::LoopClosure& c : model.closures()) {
       closures.push_back(std::make_unique<PointCoincidenceConstraint>(
@@ -104,8 +106,8 @@ struct QpInverseKinematics::WalkingSets {
     const Side swing = robot::Other(stance);
     torso.set_target(targets.torso_orientation_W, targets.torso_angular_velocity_W);
     posture_target_qpos = nominal_qpos;  // same size: no allocation
-    posture_target_qpos(left_shoulder_pitch) += targets.arm_swing_rad;
-    posture_target_qpos(right_shoulder_pitch) -= targets.arm_swing_rad;
+    posture_target_qpos(left_shoulder_pitch) += left_forward_sign * targets.arm_swing_rad;
+    posture_target_qpos(right_shoulder_pitch) -= right_forward_sign * targets.arm_swing_rad;
     posture.set_target_qpos(posture_target_qpos);
     stance_contact.set_site(model->sole_site(stance));
     if (targets.double_support) {
@@ -136,6 +138,8 @@ struct QpInverseKinematics::WalkingSets {
   Eigen::VectorXd posture_target_qpos;  // with it, this tick
   int left_shoulder_pitch = -1;         // qpos addresses
   int right_shoulder_pitch = -1;
+  double left_forward_sign = 1.0;  // RobotModel::arm_forward_sign
+  double right_forward_sign = 1.0;
   FrameContactConstraint stance_contact;
   FrameContactConstraint other_contact;
   PassiveJointConstraint passive_ankle;

@@ -80,8 +80,8 @@ struct IkTargets {
   Eigen::Vector3d swing_position_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d swing_velocity_W = Eigen::Vector3d::Zero();
   Eigen::Quaterniond swing_orientation_W = Eigen::Quaterniond::Identity();
-  // Arm swing: the posture target of the left shoulder pitch is raised by this (arm forward),
-  // the right one's lowered by it.
+  // Arm swing: the left arm's posture target swings forward by this (shoulder pitch, rad), the
+  // right one's backward by it (RobotModel::arm_forward_sign gives each joint's direction).
   double arm_swing_rad = 0.0;
 };
 

@@ -3,6 +3,7 @@
 #include <array>
 #include <cmath>
 #include <filesystem>
+#include <memory>
 #include <sstream>
 
 #include "common/data_dir.h"
@@ -197,6 +198,19 @@ RobotModel RobotModel::Load(const std::string& path) {
   robot.floor_geom_ = RequireId(m, mjOBJ_GEOM, "floor", path, "geom");
   robot.stand_key_ = RequireId(m, mjOBJ_KEY, "stand", path, "keyframe");
   for (int b = 0; b < m->nbody; ++b) robot.total_mass_kg_ += m->body_mass[b];
+  // Which way each shoulder pitch swings its arm forward, from its axis in the stand pose: a
+  // positive turn about an axis along -y (world) moves a hanging arm toward +x. Mirrored arms
+  // (Digit v3) have opposite signs; digit_like's are both +1.
+  {
+    std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(m), mj_deleteData);
+    if (!data) throw RunError("MuJoCo could not allocate mjData");
+    mj_resetDataKeyframe(m, data.get(), robot.stand_key_);
+    mj_kinematics(m, data.get());
+    for (int s = 0; s < 2; ++s) {
+      const double axis_y = data->xaxis[3 * robot.arms_[s][kShoulderPitch].joint_id + 1];
+      robot.arm_forward_sign_[s] = axis_y <= 0.0 ? 1.0 : -1.0;
+    }
+  }
   return robot;
 }
 

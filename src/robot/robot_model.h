@@ -108,6 +108,9 @@ class RobotModel {
   const JointIndex& arm(Side side, ArmJoint joint) const {
     return arms_[static_cast<int>(side)][joint];
   }
+  // +1 if a positive shoulder pitch swings that arm forward (toward the torso's +x) in the
+  // stand pose, -1 if backward.
+  double arm_forward_sign(Side side) const { return arm_forward_sign_[static_cast<int>(side)]; }
   int sole_site(Side side) const { return sole_sites_[static_cast<int>(side)]; }
   int foot_geom(Side side) const { return foot_geoms_[static_cast<int>(side)]; }
   int torso_site() const { return torso_site_; }
@@ -138,6 +141,7 @@ class RobotModel {
   std::string path_;
   RobotKind kind_ = RobotKind::kDigitLike;
   std::array<JointIndex, kMaxPassiveJoints> passive_{};
+  std::array<double, 2> arm_forward_sign_{1.0, 1.0};
   int passive_count_ = 0;
   std::vector<JointIndex> springs_;
   std::vector<LoopClosure> closures_;

@@ -35,8 +35,8 @@ struct EstimationResult {
   double used_velocity_rmse_mps = 0.0;        // the estimate the controller walked on
   // The stance legs' raw odometry (before the filter), over the ticks it had a foot.
   double odometry_velocity_rmse_mps = 0.0;
-  long odometry_measurements = 0;  // feet's odometry offered to the filter (one per foot a tick)
-  long odometry_rejections = 0;    // of them, dropped by its gate
+  long odometry_measurements = 0;     // feet's odometry offered to the filter (one per foot a tick)
+  long odometry_rejections = 0;       // of them, dropped by its gate
   double position_drift_m = 0.0;      // horizontal error at the end
   double max_position_drift_m = 0.0;  // its largest over the run
   double vertical_drift_m = 0.0;      // at the end

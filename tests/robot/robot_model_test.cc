@@ -7,6 +7,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <memory>
 #include <string>
 
 #include <Eigen/Core>
@@ -361,6 +362,42 @@ TEST(RobotDataTest, CopiesAreIndependentStates) {
   EXPECT_EQ(copy.mj().qpos[2], original.mj().qpos[2]);
   copy.mj().qpos[2] += 0.1;
   EXPECT_NE(copy.mj().qpos[2], original.mj().qpos[2]);
+}
+
+}  // namespace
+}  // namespace lipwalk::robot
+
+namespace lipwalk::robot {
+namespace {
+
+// arm_forward_sign against forward kinematics: from the stand pose, turning each shoulder pitch
+// by +0.2 x its sign moves that arm's elbow forward (torso +x), by -0.2 x its sign backward; on
+// both robots, whose arms are built differently (digit_like: parallel axes, Digit v3: mirrored).
+TEST(RobotModelTest, ArmForwardSignMovesTheElbowForward) {
+  for (RobotKind kind : {RobotKind::kDigitLike, RobotKind::kDigitV3}) {
+    const RobotModel model = RobotModel::Load(RobotModel::DefaultScenePath(kind), kind);
+    const mjModel* m = &model.mj();
+    std::unique_ptr<mjData, void (*)(mjData*)> data(mj_makeData(m), mj_deleteData);
+    for (Side side : {Side::kLeft, Side::kRight}) {
+      const JointIndex& pitch = model.arm(side, kShoulderPitch);
+      const int elbow_body = m->jnt_bodyid[model.arm(side, kElbow).joint_id];
+      const auto elbow_x = [&](double turn_rad) {
+        mj_resetDataKeyframe(m, data.get(), model.stand_key());
+        data->qpos[pitch.qpos_address] += turn_rad;
+        mj_kinematics(m, data.get());
+        return data->xpos[3 * elbow_body];
+      };
+      const double sign = model.arm_forward_sign(side);
+      EXPECT_EQ(std::abs(sign), 1.0);
+      EXPECT_GT(elbow_x(0.2 * sign), elbow_x(0.0) + 0.01) << model.path() << " side " << int(side);
+      EXPECT_LT(elbow_x(-0.2 * sign), elbow_x(0.0) - 0.01) << model.path() << " side " << int(side);
+    }
+    if (kind == RobotKind::kDigitV3) {
+      EXPECT_EQ(model.arm_forward_sign(Side::kLeft), -model.arm_forward_sign(Side::kRight));
+    } else {
+      EXPECT_EQ(model.arm_forward_sign(Side::kLeft), model.arm_forward_sign(Side::kRight));
+    }
+  }
 }
 
 }  // namespace

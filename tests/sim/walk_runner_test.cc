@@ -240,17 +240,15 @@ TEST_P(EnvelopeTest, WalksTheCommand) {
   EXPECT_EQ(summary.counters.command_clamps, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(Commands, EnvelopeTest,
-                         ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0,
-                                                        estimation::EstimatorKind::kTruth},
-                                           EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
-                                           EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
-                                           EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
-                                           EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
-                                           EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
-                         [](const ::testing::TestParamInfo<EnvelopeCase>& info) {
-                           return info.param.name;
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    Commands, EnvelopeTest,
+    ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0, estimation::EstimatorKind::kTruth},
+                      EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
+                      EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
+                      EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
+                      EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
+                      EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
+    [](const ::testing::TestParamInfo<EnvelopeCase>& info) { return info.param.name; });
 
 }  // namespace
 }  // namespace lipwalk::sim
