@@ -13,7 +13,7 @@ fuzz_seconds=${LIPWALK_FUZZ_SECONDS:-60}
 # Python tests are not among these targets (the Release suite runs them).
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo -DLIPWALK_SANITIZE=ON \
   -DLIPWALK_BUILD_BENCHMARKS=OFF -DLIPWALK_PYTHON=OFF >/dev/null
-stages=(lip adaptation qp robot trajectory ik control config sim)
+stages=(lip adaptation qp robot trajectory ik control estimation config sim hardware)
 targets=()
 for stage in "${stages[@]}"; do targets+=("test_$stage"); done
 cmake --build "$build_dir" -j "$(nproc)" --target "${targets[@]}"
