@@ -2,7 +2,8 @@
 // Test helper: a virtual X display (Xvfb on a free display number chosen by Xvfb itself through
 // -displayfd) for tests that run `lipwalk video` or `lipwalk view` on a headless machine. Started
 // directly rather than through xvfb-run: concurrent xvfb-run calls race on display numbers and on
-// their temporary folders, and xvfb-run then replaces lipwalk's exit code with its own.
+// their temporary folders, and xvfb-run then replaces lipwalk's exit code with its own. For the
+// test targets that link lipwalk_render (render, app).
 
 #include <poll.h>
 #include <signal.h>
@@ -10,21 +11,11 @@
 #include <unistd.h>
 
 #include <cstdlib>
-#include <filesystem>
-#include <sstream>
 #include <string>
 
-namespace lipwalk::testing {
+#include "render/ffmpeg_output.h"
 
-inline std::string FindExecutable(const std::string& program) {
-  const char* path = std::getenv("PATH");
-  std::istringstream folders(path == nullptr ? "" : path);
-  for (std::string folder; std::getline(folders, folder, ':');) {
-    const std::filesystem::path candidate = std::filesystem::path(folder) / program;
-    if (access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
+namespace lipwalk::testing {
 
 class VirtualDisplay {
  public:
@@ -38,7 +29,7 @@ class VirtualDisplay {
   std::string Start() {
     const char* display = std::getenv("DISPLAY");
     if (display != nullptr && display[0] != '\0') return "";
-    const std::string xvfb = FindExecutable("Xvfb");
+    const std::string xvfb = render::FindOnPath("Xvfb");
     if (xvfb.empty()) return "Xvfb is not installed (Debian package xvfb) and DISPLAY is unset";
     int fds[2];
     if (pipe(fds) != 0) return "pipe failed";
