@@ -229,8 +229,11 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.pd.hip_roll = {600, 60};
   config.pd.hip_yaw = {300, 20};
   config.pd.hip_pitch = {600, 60};
-  config.pd.knee = {1400, 120};
-  config.pd.ankle = {400, 60};
+  // Kd bounded by the feedback's delay (1 tick of latency plus differentiated encoder rates,
+  // about 2.5 ms): Kd over the reflected rotor inertia (armature) above ~1 / 2 ms rings at the
+  // torque limits. The facts' knee 120 and toe 60 did (knee 0.12 kg m^2, toes 0.036).
+  config.pd.knee = {1400, 60};
+  config.pd.ankle = {400, 20};
   config.pd.arm = {400, 40};
   // Feed-forward through the rods (the open tree's inverse dynamics misses their forces).
   config.pd.gravity_feedforward = true;

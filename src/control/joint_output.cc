@@ -54,7 +54,10 @@ void JointOutput::IntegrateReference(const Eigen::VectorXd& qvel_desired, const 
     const robot::JointIndex& joint = actuators_[a].joint;
     const int leg = actuators_[a].leg;
     const bool loaded = leg >= 0 && (loaded_leg == -2 || leg == loaded_leg);
-    const bool from_measured = all_measured || (loaded_measured && loaded);
+    // Standing, the foot motors are what holds the CoM over the feet (no wind-up through them:
+    // they drive the foot directly); following the measurement there would leave them only Kd.
+    const bool holds_standing = actuators_[a].ankle && !stepping;
+    const bool from_measured = all_measured || (loaded_measured && loaded && !holds_standing);
     const double base = from_measured ? q_rad(a) : reference_rad_(a);
     double reference = base + dt * qvel_desired(joint.dof_address);
     reference = std::clamp(reference, joint.position_min_rad, joint.position_max_rad);

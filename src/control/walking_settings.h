@@ -171,7 +171,8 @@ enum class ReferenceIntegration {
   // The loaded legs (the stance leg; both while standing) from the measurement, the swing leg
   // and the arms from the previous reference: a leg held by the ground must not wind its
   // reference up against it (Digit v3's springs and rods make that wind-up oscillate), a leg
-  // in the air should track its path.
+  // in the air should track its path. While standing the foot motors keep their reference
+  // (they hold the CoM over the feet).
   kMeasuredWhenLoaded,
 };
 inline const settings::Names<ReferenceIntegration>& ReferenceIntegrationNames() {

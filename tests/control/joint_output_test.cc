@@ -131,6 +131,31 @@ TEST(JointOutputTest, WhileSteppingTheStanceAnkleReferenceFollowsTheMeasurement)
   EXPECT_EQ(f.output.reference_rad()(ankle), moved(ankle));
 }
 
+TEST(JointOutputTest, MeasuredWhenLoadedHoldsTheFootMotorsWhileStanding) {
+  Fixture f;
+  f.pd.reference_integration = ReferenceIntegration::kMeasuredWhenLoaded;
+  JointOutput output(Model(), f.pd, kPeriod_s);
+  output.Reset(f.q);
+  const int knee = f.Leg(Side::kLeft, robot::kKnee);
+  const int foot = f.Leg(Side::kLeft, robot::kFootMotorA);
+  const int swing_knee = f.Leg(Side::kRight, robot::kKnee);
+  JointVector sagged = f.q;  // the measurement moved away from the reference on three joints
+  for (int a : {knee, foot, swing_knee}) sagged(a) += 0.02;
+  // Standing (both legs loaded): the legs follow the measurement, the foot motors keep their
+  // reference, so their PD still holds the CoM over the feet.
+  output.IntegrateReference(f.qvel_desired, sagged, false, Side::kLeft);
+  EXPECT_EQ(output.reference_rad()(knee), sagged(knee));
+  EXPECT_EQ(output.reference_rad()(foot), f.q(foot));
+  EXPECT_EQ(output.reference_rad()(swing_knee), sagged(swing_knee));
+  // Stepping on the left: the stance leg follows the measurement (its foot limp, in sync),
+  // the swing leg keeps integrating its own reference.
+  output.Reset(f.q);
+  output.IntegrateReference(f.qvel_desired, sagged, true, Side::kLeft);
+  EXPECT_EQ(output.reference_rad()(knee), sagged(knee));
+  EXPECT_EQ(output.reference_rad()(foot), sagged(foot));
+  EXPECT_EQ(output.reference_rad()(swing_knee), f.q(swing_knee));
+}
+
 TEST(JointOutputTest, DampingOpposesTheRateAndIgnoresANonFiniteOne) {
   Fixture f;
   JointVector qdot = JointVector::Constant(0.2);
