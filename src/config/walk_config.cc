@@ -239,8 +239,11 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.pd.gravity_feedforward = true;
   // The compliant legs let the CoM bob +-5 cm each step (the LIP's constant height lost): a
   // vertical spring-damper on the CoM through the stance leg's force holds it (10 Hz-ish, damped).
+  // The damping is about 1.5 x critical for the legs' spring-mass mode (a stance leg deflects
+  // ~18 mm under ~670 N: k ~ 37 kN/m, critical 2 sqrt(k / m) ~ 55 /s); at 20 /s the robot hopped
+  // once a step (ground force 0.2-1.6 x weight, both feet off the ground 9 % of the time).
   config.pd.support_height_kp_per_s2 = 100.0;
-  config.pd.support_height_kd_per_s = 20.0;
+  config.pd.support_height_kd_per_s = 80.0;
   // The loaded leg's reference follows the measurement (no wind-up against the ground through
   // the springs), the swing leg tracks its path.
   config.pd.reference_integration = control::ReferenceIntegration::kMeasuredWhenLoaded;

@@ -25,5 +25,17 @@ TEST(DigitV3WalkTest, StepsInPlaceThenWalksATenthWithTheLoopsClosed) {
   EXPECT_EQ(summary.counters.qp_failures, 0);
 }
 
+TEST(DigitV3WalkTest, WalksSidewaysATenthBothWays) {
+  WalkConfig config = config::RobotDefaults(robot::RobotKind::kDigitV3);
+  config.sim.duration_s = 14.0;
+  config.command = {CommandSegment{0.0, 0.0, 0.1, 0.0}, CommandSegment{8.0, 0.0, -0.1, 0.0}};
+  const WalkSummary summary = RunWalk(config, config, {});
+  ASSERT_FALSE(summary.fell) << "fell at " << summary.fall_time_s << " s";
+  ASSERT_EQ(summary.segments.size(), 2u);
+  EXPECT_NEAR(summary.segments[0].mean_vy_mps, 0.1, 0.05);
+  EXPECT_NEAR(summary.segments[1].mean_vy_mps, -0.1, 0.05);
+  EXPECT_LT(summary.max_loop_closure_error_m, 1e-3);
+}
+
 }  // namespace
 }  // namespace lipwalk::sim
