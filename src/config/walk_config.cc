@@ -253,10 +253,8 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.gait.touchdown_min_phase = 0.85;
   // Arm swing is not tuned on Digit v3 yet (its shoulder frames differ from digit_like's).
   config.gait.arm_swing_rad_per_m = 0.0;
-  // The onboard contact estimate (leg load from the motor torques) does not hold through the
-  // closed chains: on Digit v3 it reads -8..+12 x the weight. Spring deflection is the way there
-  // (docs/estimation.md); until then Digit v3 walks on the simulator's state.
-  config.estimator = estimation::EstimatorKind::kTruth;
+  // The estimator stays `onboard` (the WalkConfig default): its leg-load contact solves the
+  // closed chains (springs and rod forces) on Digit v3 (docs/estimation.md).
   return config;
 }
 

@@ -45,7 +45,6 @@ const Eigen::VectorXd& GravityCompensation::Compute(
     robot::Kinematics& kinematics, const Eigen::Ref<const Eigen::VectorXd>& qacc_desired,
     bool double_support, Side stance, double support_scale) {
   const mjModel& m = model_->mj();
-  const mjData& d = kinematics.data();
   residual_ = kinematics.InverseDynamics(qacc_desired);
   // The springs carry their share: tau_spring = -k (q - q_spring) acts on the joint already.
   for (const robot::JointIndex& spring : model_->springs()) {
@@ -80,15 +79,7 @@ const Eigen::VectorXd& GravityCompensation::Compute(
   const std::vector<robot::LoopClosure>& closures = model_->closures();
   if (!closures.empty()) {
     for (std::size_t k = 0; k < closures.size(); ++k) {
-      const robot::LoopClosure& c = closures[k];
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R1(d.xmat + 9 * c.body1);
-      const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R2(d.xmat + 9 * c.body2);
-      const Eigen::Vector3d p1 = Eigen::Map<const Eigen::Vector3d>(d.xpos + 3 * c.body1) +
-                                 R1 * Eigen::Map<const Eigen::Vector3d>(c.anchor1_B);
-      const Eigen::Vector3d p2 = Eigen::Map<const Eigen::Vector3d>(d.xpos + 3 * c.body2) +
-                                 R2 * Eigen::Map<const Eigen::Vector3d>(c.anchor2_B);
-      mj_jac(&m, &d, point_jacobian_a_.data(), nullptr, p1.data(), c.body1);
-      mj_jac(&m, &d, point_jacobian_b_.data(), nullptr, p2.data(), c.body2);
+      kinematics.ClosureAnchorJacobians_W(closures[k], &point_jacobian_a_, &point_jacobian_b_);
       closure_transpose_.middleCols<3>(3 * static_cast<int>(k)) =
           (point_jacobian_a_ - point_jacobian_b_).transpose();
     }

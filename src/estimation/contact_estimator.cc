@@ -10,17 +10,99 @@ ContactEstimator::ContactEstimator(const robot::RobotModel& model,
     : model_(&model),
       settings_(settings),
       weight_N_(model.total_mass_kg() * std::abs(model.mj().opt.gravity[2])),
-      qacc_(Eigen::VectorXd::Zero(model.nv())) {}
+      qacc_(Eigen::VectorXd::Zero(model.nv())),
+      dof_actuator_(model.nv(), -1),
+      dof_stiffness_(model.nv(), 0.0),
+      dof_spring_qpos_(model.nv(), -1),
+      jacobian_a_(3, model.nv()),
+      jacobian_b_(3, model.nv()) {
+  for (int a = 0; a < model.nu(); ++a) dof_actuator_[model.actuated(a).dof_address] = a;
+  for (const robot::JointIndex& spring : model.springs()) {
+    dof_stiffness_[spring.dof_address] = spring.stiffness_Nm_per_rad;
+    dof_spring_qpos_[spring.dof_address] = spring.qpos_address;
+  }
+  if (model.closures().empty()) return;
+  const mjModel& m = model.mj();
+  // A body belongs to a leg if the leg's hip roll body is among its ancestors (or is it).
+  auto in_leg = [&m](int body, int leg_root) {
+    for (; body > 0; body = m.body_parentid[body]) {
+      if (body == leg_root) return true;
+    }
+    return false;
+  };
+  for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
+    LegChain& chain = chains_[static_cast<int>(side)];
+    const int root = m.jnt_bodyid[model.leg(side, robot::kHipRoll).joint_id];
+    for (int v = 0; v < m.nv; ++v) {
+      if (in_leg(m.dof_bodyid[v], root)) chain.dofs.push_back(v);
+    }
+    for (std::size_t k = 0; k < model.closures().size(); ++k) {
+      if (in_leg(model.closures()[k].body1, root)) chain.closures.push_back(static_cast<int>(k));
+    }
+    const int rows = static_cast<int>(chain.dofs.size());
+    const int unknowns = 3 + 3 * static_cast<int>(chain.closures.size());
+    chain.rows = Eigen::MatrixXd::Zero(rows, unknowns);
+    chain.residual = Eigen::VectorXd::Zero(rows);
+    chain.normal = Eigen::MatrixXd::Identity(unknowns, unknowns);
+    chain.rhs = Eigen::VectorXd::Zero(unknowns);
+    chain.solution = Eigen::VectorXd::Zero(unknowns);
+    // LDLT(size) leaves its status unset (UBSan on a copy): one factorization here sets it.
+    chain.solver.compute(chain.normal);
+  }
+}
+
+void ContactEstimator::SolveClosedChain(robot::Kinematics& kinematics,
+                                        const Eigen::VectorXd& inverse_dynamics,
+                                        const control::JointVector& torque_Nm, robot::Side side) {
+  const mjModel& m = model_->mj();
+  const Eigen::VectorXd& qpos = kinematics.qpos();
+  const Eigen::VectorXd& qvel = kinematics.qvel();
+  LegChain& chain = chains_[static_cast<int>(side)];
+  const robot::Jacobian6& sole = kinematics.site_jacobian_W(model_->sole_site(side));
+  for (std::size_t k = 0; k < chain.closures.size(); ++k) {
+    kinematics.ClosureAnchorJacobians_W(model_->closures()[chain.closures[k]], &jacobian_a_,
+                                        &jacobian_b_);
+    for (std::size_t r = 0; r < chain.dofs.size(); ++r) {
+      const int v = chain.dofs[r];
+      chain.rows.block<1, 3>(static_cast<int>(r), 3 + 3 * static_cast<int>(k)) =
+          (jacobian_a_.col(v) - jacobian_b_.col(v)).transpose();
+    }
+  }
+  for (std::size_t r = 0; r < chain.dofs.size(); ++r) {
+    const int v = chain.dofs[r];
+    const int row = static_cast<int>(r);
+    chain.rows.block<1, 3>(row, 0) = sole.block<3, 1>(0, v).transpose();
+    // What the drives, the springs and the joint damping do not explain is the ground's and
+    // the rods'.
+    double residual = inverse_dynamics(v) + m.dof_damping[v] * qvel(v);
+    if (dof_actuator_[v] >= 0) residual -= torque_Nm(dof_actuator_[v]);
+    if (dof_spring_qpos_[v] >= 0) {
+      residual +=
+          dof_stiffness_[v] * (qpos(dof_spring_qpos_[v]) - m.qpos_spring[dof_spring_qpos_[v]]);
+    }
+    chain.residual(row) = residual;
+  }
+  chain.normal.noalias() = chain.rows.transpose() * chain.rows;
+  chain.normal.diagonal().array() += 1e-6;
+  chain.rhs.noalias() = chain.rows.transpose() * chain.residual;
+  chain.solver.compute(chain.normal);
+  chain.solution = chain.solver.solve(chain.rhs);
+  force_W_[static_cast<int>(side)] = chain.solution.head<3>();
+}
 
 void ContactEstimator::Reset(bool in_contact) { contact_ = {in_contact, in_contact}; }
 
 void ContactEstimator::Update(robot::Kinematics& kinematics, const control::JointVector& torque_Nm,
                               const Eigen::Vector3d& base_acceleration_W,
-                              const control::JointVector& joint_acceleration_radps2) {
+                              const control::JointVector& joint_acceleration_radps2,
+                              const control::PassiveVector& passive_acceleration_radps2) {
   qacc_.setZero();
   qacc_.head<3>() = base_acceleration_W;
   for (int a = 0; a < control::kActuatorCount; ++a) {
     qacc_(model_->actuated(a).dof_address) = joint_acceleration_radps2(a);
+  }
+  for (int p = 0; p < model_->passive_joint_count(); ++p) {
+    qacc_(model_->passive(p).dof_address) = passive_acceleration_radps2(p);
   }
   // With the rotors' inertia (armature): the drives' torque accelerates them too.
   const Eigen::VectorXd& inverse_dynamics =
@@ -28,6 +110,12 @@ void ContactEstimator::Update(robot::Kinematics& kinematics, const control::Join
   const Eigen::VectorXd& qvel = kinematics.qvel();
   const mjModel& m = model_->mj();
   for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
+    const int s = static_cast<int>(side);
+    if (!model_->closures().empty()) {
+      SolveClosedChain(kinematics, inverse_dynamics, torque_Nm, side);
+      UpdateContact(side);
+      continue;
+    }
     const robot::Jacobian6& jacobian = kinematics.site_jacobian_W(model_->sole_site(side));
     Eigen::Matrix<double, 3, robot::kLegJointCount> J;
     Eigen::Matrix<double, robot::kLegJointCount, 1> residual_Nm;
@@ -41,12 +129,16 @@ void ContactEstimator::Update(robot::Kinematics& kinematics, const control::Join
     }
     // Damped least squares: a straight knee makes J J^T singular in the leg's axis.
     const Eigen::Matrix3d normal = J * J.transpose() + 1e-6 * Eigen::Matrix3d::Identity();
-    const int s = static_cast<int>(side);
     force_W_[s] = normal.ldlt().solve(J * residual_Nm);
-    const double load = load_fraction(side);
-    if (contact_[s] && load < settings_.contact_off_load_fraction) contact_[s] = false;
-    if (!contact_[s] && load > settings_.contact_on_load_fraction) contact_[s] = true;
+    UpdateContact(side);
   }
+}
+
+void ContactEstimator::UpdateContact(robot::Side side) {
+  const int s = static_cast<int>(side);
+  const double load = load_fraction(side);
+  if (contact_[s] && load < settings_.contact_off_load_fraction) contact_[s] = false;
+  if (!contact_[s] && load > settings_.contact_on_load_fraction) contact_[s] = true;
 }
 
 }  // namespace lipwalk::estimation

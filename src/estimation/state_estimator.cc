@@ -42,7 +42,8 @@ void StateEstimator::Initialize(const control::Measurement& m, const Eigen::Matr
   for (int a = 0; a < control::kActuatorCount; ++a) {
     qpos_(model_->actuated(a).qpos_address) = m.joint_position_rad(a);
   }
-  kinematics_.Update(qpos_, qvel_);
+  SetPassiveJoints(m);
+  UpdateKinematics();
   const double foot_z =
       0.5 * (kinematics_.site_pose(model_->sole_site(robot::Side::kLeft)).position_W.z() +
              kinematics_.site_pose(model_->sole_site(robot::Side::kRight)).position_W.z());
@@ -52,6 +53,23 @@ void StateEstimator::Initialize(const control::Measurement& m, const Eigen::Matr
   contact_.Reset(true);
   contact_time_s_ = {1.0, 1.0};
   initialized_ = true;
+}
+
+void StateEstimator::SetPassiveJoints(const control::Measurement& m) {
+  for (int p = 0; p < model_->passive_joint_count(); ++p) {
+    const robot::JointIndex& joint = model_->passive(p);
+    qpos_(joint.qpos_address) = m.passive_position_rad(p);
+    qvel_(joint.dof_address) = m.passive_velocity_radps(p);
+  }
+}
+
+void StateEstimator::UpdateKinematics() {
+  // Digit v3's rods are not measured: placed to close their loops (as the controller does).
+  if (model_->rods().empty()) {
+    kinematics_.Update(qpos_, qvel_);
+  } else {
+    kinematics_.UpdatePlacingRods(qpos_, qvel_);
+  }
 }
 
 const StateEstimate& StateEstimator::Update(const control::Measurement& m) {
@@ -79,17 +97,22 @@ const StateEstimate& StateEstimator::Update(const control::Measurement& m) {
     qpos_(joint.qpos_address) = m.joint_position_rad(a);
     qvel_(joint.dof_address) = m.joint_velocity_radps(a);
   }
-  kinematics_.Update(qpos_, qvel_);
+  SetPassiveJoints(m);
+  UpdateKinematics();
   if (dt_s > 0.0) {
     const double alpha = dt_s / (dt_s + settings_.joint_acceleration_filter_s);
     joint_acceleration_radps2_ +=
         alpha * ((m.joint_velocity_radps - previous_joint_velocity_radps_) / dt_s -
                  joint_acceleration_radps2_);
+    passive_acceleration_radps2_ +=
+        alpha * ((m.passive_velocity_radps - previous_passive_velocity_radps_) / dt_s -
+                 passive_acceleration_radps2_);
   }
   previous_joint_velocity_radps_ = m.joint_velocity_radps;
+  previous_passive_velocity_radps_ = m.passive_velocity_radps;
   contact_.Update(kinematics_, m.joint_torque_Nm,
                   filter_.AccelerationW(R_WB, m.imu_linear_acceleration_B),
-                  joint_acceleration_radps2_);
+                  joint_acceleration_radps2_, passive_acceleration_radps2_);
 
   // Leg odometry: a settled stance foot is at rest, so the base moves at minus its relative
   // velocity (site velocity with the predicted base velocity, minus that prediction).

@@ -66,6 +66,10 @@ class StateEstimator {
 
  private:
   void Initialize(const control::Measurement& m, const Eigen::Matrix3d& R_WB);
+  // The passive joints' encoders (Digit v3: shin, tarsus, toe pitch / roll, heel spring) into
+  // qpos_ / qvel_, then the kinematics with the rods placed.
+  void SetPassiveJoints(const control::Measurement& m);
+  void UpdateKinematics();
 
   const robot::RobotModel* model_;
   EstimatorKind kind_;
@@ -80,6 +84,8 @@ class StateEstimator {
   double last_time_s_ = 0.0;
   control::JointVector previous_joint_velocity_radps_ = control::JointVector::Zero();
   control::JointVector joint_acceleration_radps2_ = control::JointVector::Zero();
+  control::PassiveVector previous_passive_velocity_radps_ = control::PassiveVector::Zero();
+  control::PassiveVector passive_acceleration_radps2_ = control::PassiveVector::Zero();
   std::array<double, 2> contact_time_s_{0.0, 0.0};  // how long each foot has been in contact
   Eigen::Vector3d odometry_velocity_W_ = Eigen::Vector3d::Zero();
   int odometry_feet_ = 0;

@@ -160,6 +160,21 @@ Eigen::Vector3d Kinematics::angular_momentum_about_W(const Eigen::Vector3d& poin
   return about_com + mass * (com_position_W() - point_W).cross(com_velocity_W());
 }
 
+void Kinematics::ClosureAnchorJacobians_W(const LoopClosure& closure, Jacobian3* body1_anchor,
+                                          Jacobian3* body2_anchor) const {
+  const mjModel& m = model_->mj();
+  const mjData& d = data_.mj();
+  auto anchor_W = [&d](int body, const double* anchor_B) {
+    const Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>> R(d.xmat + 9 * body);
+    return Eigen::Vector3d(Eigen::Map<const Eigen::Vector3d>(d.xpos + 3 * body) +
+                           R * Eigen::Map<const Eigen::Vector3d>(anchor_B));
+  };
+  const Eigen::Vector3d p1 = anchor_W(closure.body1, closure.anchor1_B);
+  const Eigen::Vector3d p2 = anchor_W(closure.body2, closure.anchor2_B);
+  mj_jac(&m, &d, body1_anchor->data(), nullptr, p1.data(), closure.body1);
+  mj_jac(&m, &d, body2_anchor->data(), nullptr, p2.data(), closure.body2);
+}
+
 const Eigen::VectorXd& Kinematics::InverseDynamics(const Eigen::Ref<const Eigen::VectorXd>& qacc,
                                                    Armature armature) {
   const mjModel& m = model_->mj();

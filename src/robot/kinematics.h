@@ -68,6 +68,10 @@ class Kinematics {
 
   const RobotModel& model() const { return *model_; }
   const mjData& data() const { return data_.mj(); }
+  // A loop closure's two anchors' point Jacobians (3 x nv each, at the state of the last
+  // Update()); the closure's rows, as MuJoCo's, are body1's minus body2's.
+  void ClosureAnchorJacobians_W(const LoopClosure& closure, Jacobian3* body1_anchor,
+                                Jacobian3* body2_anchor) const;
   const Eigen::VectorXd& qpos() const { return qpos_; }
   const Eigen::VectorXd& qvel() const { return qvel_; }
 

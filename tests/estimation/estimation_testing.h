@@ -7,10 +7,16 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <array>
 #include <functional>
+#include <memory>
 
 #include "control/robot_io.h"
+#include "estimation/contact_estimator.h"
+#include "estimation/estimator_settings.h"
+#include "robot/digit_v3.h"
 #include "robot/kinematics.h"
+#include "robot/loop_closure.h"
 #include "robot/robot_model.h"
 
 namespace lipwalk::estimation::testing {
@@ -147,6 +153,88 @@ class FeetPinnedReplay {
   Eigen::Quaterniond start_orientation_W_;
   control::JointVector previous_q_;
   bool first_ = true;
+};
+
+// Digit v3 settled on its springs in MuJoCo (the closed-chain tests' oracle).
+inline const robot::RobotModel& DigitV3() {
+  static const robot::RobotModel model = robot::RobotModel::Load(
+      robot::RobotModel::DefaultScenePath(robot::RobotKind::kDigitV3), robot::RobotKind::kDigitV3);
+  return model;
+}
+
+// The vertical force MuJoCo's contacts put on a foot (N, up positive).
+inline double SimulatedFootForceZ_N(const mjModel& m, const mjData& d, int foot_geom) {
+  double force_z = 0.0;
+  for (int c = 0; c < d.ncon; ++c) {
+    const mjContact& contact = d.contact[c];
+    if (contact.geom1 != foot_geom && contact.geom2 != foot_geom) continue;
+    mjtNum local[6];
+    mj_contactForce(&m, &d, c, local);
+    // Contact frame rows: normal, tangents; the force is geom1's on geom2.
+    double world_z = 0.0;
+    for (int k = 0; k < 3; ++k) world_z += contact.frame[3 * k + 2] * local[k];
+    force_z += contact.geom2 == foot_geom ? world_z : -world_z;
+  }
+  return force_z;
+}
+
+struct StandingDigit {
+  StandingDigit() : data(mj_makeData(&DigitV3().mj()), mj_deleteData) {
+    const mjModel& m = DigitV3().mj();
+    mju_copy(data->qpos, m.key_qpos + DigitV3().stand_key() * m.nq, m.nq);
+    mj_forward(&m, data.get());
+    std::vector<double> kp, kd;
+    robot::DigitV3HoldGains(&m, &kp, &kd);
+    // Settle onto the springs (the loads and the deflections build up in the first 0.3 s).
+    robot::SimulatePdHold(&m, data.get(), kp, kd, 0.6, robot::DigitV3FootGeoms(&m));
+    mj_forward(&m, data.get());
+  }
+  // The estimate from the simulator's state, the drives' torques and its accelerations.
+  std::array<Eigen::Vector3d, 2> Estimate() {
+    const robot::RobotModel& model = DigitV3();
+    const mjModel& m = model.mj();
+    robot::Kinematics kinematics(model);
+    kinematics.UpdatePlacingRods(Eigen::Map<const Eigen::VectorXd>(data->qpos, m.nq),
+                                 Eigen::Map<const Eigen::VectorXd>(data->qvel, m.nv));
+    control::JointVector torque_Nm, joint_acceleration;
+    for (int a = 0; a < control::kActuatorCount; ++a) {
+      const int dof = model.actuated(a).dof_address;
+      torque_Nm(a) = data->qfrc_actuator[dof];
+      joint_acceleration(a) = data->qacc[dof];
+    }
+    control::PassiveVector passive_acceleration = control::PassiveVector::Zero();
+    for (int p = 0; p < model.passive_joint_count(); ++p) {
+      passive_acceleration(p) = data->qacc[model.passive(p).dof_address];
+    }
+    ContactEstimator estimator(model, EstimatorSettings{});
+    estimator.Update(kinematics, torque_Nm, Eigen::Map<const Eigen::Vector3d>(data->qacc),
+                     joint_acceleration, passive_acceleration);
+    return {estimator.force_W(robot::Side::kLeft), estimator.force_W(robot::Side::kRight)};
+  }
+  // What Digit's sensors would read in this state (exact: no noise, no delay).
+  control::Measurement Read() const {
+    const robot::RobotModel& model = DigitV3();
+    control::Measurement m;
+    m.time_s = data->time;
+    for (int a = 0; a < control::kActuatorCount; ++a) {
+      const robot::JointIndex& joint = model.actuated(a);
+      m.joint_position_rad(a) = data->qpos[joint.qpos_address];
+      m.joint_velocity_radps(a) = data->qvel[joint.dof_address];
+      m.joint_torque_Nm(a) = data->qfrc_actuator[joint.dof_address];
+    }
+    for (int p = 0; p < model.passive_joint_count(); ++p) {
+      m.passive_position_rad(p) = data->qpos[model.passive(p).qpos_address];
+      m.passive_velocity_radps(p) = data->qvel[model.passive(p).dof_address];
+    }
+    m.imu_orientation_W =
+        Eigen::Quaterniond(data->qpos[3], data->qpos[4], data->qpos[5], data->qpos[6]);
+    m.imu_angular_velocity_B = Eigen::Map<const Eigen::Vector3d>(data->qvel + 3);
+    m.imu_linear_acceleration_B =
+        m.imu_orientation_W.conjugate() *
+        (Eigen::Map<const Eigen::Vector3d>(data->qacc) + Eigen::Vector3d(0, 0, 9.80665));
+    return m;
+  }
+  std::unique_ptr<mjData, void (*)(mjData*)> data;
 };
 
 }  // namespace lipwalk::estimation::testing

@@ -187,5 +187,26 @@ TEST(StateEstimatorTest, AnUpdateAllocatesNothing) {
   EXPECT_FALSE(estimator.onboard().contact[0]);
 }
 
+// Digit v3: the passive encoders, the rods placed and the closed-chain load, still no heap.
+TEST(StateEstimatorTest, AnUpdateOnClosedChainsAllocatesNothing) {
+  testing::StandingDigit standing;
+  StateEstimator estimator(testing::DigitV3(), EstimatorKind::kOnboard, EstimatorSettings{},
+                           nullptr);
+  control::Measurement m = standing.Read();
+  estimator.Update(m);
+  const long before = test_support::HeapAllocations();
+  for (int k = 1; k < 50; ++k) {
+    m.time_s += kDt;
+    estimator.Update(m);
+  }
+  EXPECT_EQ(test_support::HeapAllocations() - before, 0);
+  // Standing on both feet: both in contact, the weight between them.
+  EXPECT_TRUE(estimator.onboard().contact[0]);
+  EXPECT_TRUE(estimator.onboard().contact[1]);
+  EXPECT_NEAR(estimator.contact().load_fraction(robot::Side::kLeft) +
+                  estimator.contact().load_fraction(robot::Side::kRight),
+              1.0, 0.1);
+}
+
 }  // namespace
 }  // namespace lipwalk::estimation
