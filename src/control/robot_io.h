@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "robot/robot_model.h"
+
 namespace lipwalk::control {
 
 inline constexpr int kActuatorCount = 20;  // 12 leg + 8 arm joints, in the model's actuator order
@@ -19,9 +21,9 @@ using PassiveVector = Eigen::Matrix<double, kPassiveJointCount, 1>;
 
 struct Measurement {
   double time_s = 0.0;  // when the sample was taken (the robot's clock)
-  JointVector joint_position_rad = JointVector::Zero();    // motor encoders, joint side
-  JointVector joint_velocity_radps = JointVector::Zero();  // from the drives (differentiated)
-  JointVector joint_torque_Nm = JointVector::Zero();       // as the drives report it
+  JointVector joint_position_rad = JointVector::Zero();        // motor encoders, joint side
+  JointVector joint_velocity_radps = JointVector::Zero();      // from the drives (differentiated)
+  JointVector joint_torque_Nm = JointVector::Zero();           // as the drives report it
   PassiveVector passive_position_rad = PassiveVector::Zero();  // passive joint encoders
   PassiveVector passive_velocity_radps = PassiveVector::Zero();
   // The IMU (on the torso, axes = the torso's): its own orientation estimate (tilt from gravity,
@@ -36,6 +38,23 @@ struct Measurement {
   Eigen::Vector3d base_position_W = Eigen::Vector3d::Zero();
   Eigen::Vector3d base_linear_velocity_W = Eigen::Vector3d::Zero();
 };
+
+// The measured joints into a generalized state: every motor and passive encoder's position and
+// rate at its qpos / qvel address (the free joint and the unmeasured rods are left as they are).
+inline void WriteMeasuredJoints(const robot::RobotModel& model, const Measurement& m,
+                                Eigen::Ref<Eigen::VectorXd> qpos,
+                                Eigen::Ref<Eigen::VectorXd> qvel) {
+  for (int a = 0; a < kActuatorCount; ++a) {
+    const robot::JointIndex& joint = model.actuated(a);
+    qpos(joint.qpos_address) = m.joint_position_rad(a);
+    qvel(joint.dof_address) = m.joint_velocity_radps(a);
+  }
+  for (int p = 0; p < model.passive_joint_count(); ++p) {
+    const robot::JointIndex& joint = model.passive(p);
+    qpos(joint.qpos_address) = m.passive_position_rad(p);
+    qvel(joint.dof_address) = m.passive_velocity_radps(p);
+  }
+}
 
 struct TorqueCommand {
   JointVector torque_Nm = JointVector::Zero();  // joint side (the backend divides by the gear)

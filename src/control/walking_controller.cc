@@ -76,16 +76,7 @@ bool WalkingController::LoadMeasurement(const Measurement& m) {
   qpos_(6) = q.z();
   qvel_.head<3>() = base.linear_velocity_W;
   qvel_.segment<3>(3) = base.angular_velocity_B;  // MuJoCo's free joint: body-frame rates
-  for (int a = 0; a < kActuatorCount; ++a) {
-    const robot::JointIndex& joint = model_->actuated(a);
-    qpos_(joint.qpos_address) = m.joint_position_rad(a);
-    qvel_(joint.dof_address) = m.joint_velocity_radps(a);
-  }
-  for (int p = 0; p < model_->passive_joint_count(); ++p) {
-    const robot::JointIndex& joint = model_->passive(p);
-    qpos_(joint.qpos_address) = m.passive_position_rad(p);
-    qvel_(joint.dof_address) = m.passive_velocity_radps(p);
-  }
+  WriteMeasuredJoints(*model_, m, qpos_, qvel_);
   foot_contact_[0] = base.contact[0];
   foot_contact_[1] = base.contact[1];
   // Digit v3's rods are not measured: the kinematics places them from the closures.

@@ -11,16 +11,9 @@ ContactEstimator::ContactEstimator(const robot::RobotModel& model,
       settings_(settings),
       weight_N_(model.total_mass_kg() * std::abs(model.mj().opt.gravity[2])),
       qacc_(Eigen::VectorXd::Zero(model.nv())),
-      dof_actuator_(model.nv(), -1),
-      dof_stiffness_(model.nv(), 0.0),
-      dof_spring_qpos_(model.nv(), -1),
+      unexplained_(Eigen::VectorXd::Zero(model.nv())),
       jacobian_a_(3, model.nv()),
       jacobian_b_(3, model.nv()) {
-  for (int a = 0; a < model.nu(); ++a) dof_actuator_[model.actuated(a).dof_address] = a;
-  for (const robot::JointIndex& spring : model.springs()) {
-    dof_stiffness_[spring.dof_address] = spring.stiffness_Nm_per_rad;
-    dof_spring_qpos_[spring.dof_address] = spring.qpos_address;
-  }
   if (model.closures().empty()) return;
   const mjModel& m = model.mj();
   // A body belongs to a leg if the leg's hip roll body is among its ancestors (or is it).
@@ -51,12 +44,7 @@ ContactEstimator::ContactEstimator(const robot::RobotModel& model,
   }
 }
 
-void ContactEstimator::SolveClosedChain(robot::Kinematics& kinematics,
-                                        const Eigen::VectorXd& inverse_dynamics,
-                                        const control::JointVector& torque_Nm, robot::Side side) {
-  const mjModel& m = model_->mj();
-  const Eigen::VectorXd& qpos = kinematics.qpos();
-  const Eigen::VectorXd& qvel = kinematics.qvel();
+void ContactEstimator::SolveClosedChain(robot::Kinematics& kinematics, robot::Side side) {
   LegChain& chain = chains_[static_cast<int>(side)];
   const robot::Jacobian6& sole = kinematics.site_jacobian_W(model_->sole_site(side));
   for (std::size_t k = 0; k < chain.closures.size(); ++k) {
@@ -72,15 +60,7 @@ void ContactEstimator::SolveClosedChain(robot::Kinematics& kinematics,
     const int v = chain.dofs[r];
     const int row = static_cast<int>(r);
     chain.rows.block<1, 3>(row, 0) = sole.block<3, 1>(0, v).transpose();
-    // What the drives, the springs and the joint damping do not explain is the ground's and
-    // the rods'.
-    double residual = inverse_dynamics(v) + m.dof_damping[v] * qvel(v);
-    if (dof_actuator_[v] >= 0) residual -= torque_Nm(dof_actuator_[v]);
-    if (dof_spring_qpos_[v] >= 0) {
-      residual +=
-          dof_stiffness_[v] * (qpos(dof_spring_qpos_[v]) - m.qpos_spring[dof_spring_qpos_[v]]);
-    }
-    chain.residual(row) = residual;
+    chain.residual(row) = unexplained_(v);
   }
   chain.normal.noalias() = chain.rows.transpose() * chain.rows;
   chain.normal.diagonal().array() += 1e-6;
@@ -109,10 +89,22 @@ void ContactEstimator::Update(robot::Kinematics& kinematics, const control::Join
       kinematics.InverseDynamics(qacc_, robot::Kinematics::Armature::kWithArmature);
   const Eigen::VectorXd& qvel = kinematics.qvel();
   const mjModel& m = model_->mj();
+  // What the drives, the springs and the joint damping do not explain is the ground's (and, on
+  // closed chains, the rods').
+  unexplained_ = inverse_dynamics;
+  for (int a = 0; a < control::kActuatorCount; ++a) {
+    unexplained_(model_->actuated(a).dof_address) -= torque_Nm(a);
+  }
+  unexplained_ += Eigen::Map<const Eigen::VectorXd>(m.dof_damping, m.nv).cwiseProduct(qvel);
+  for (const robot::JointIndex& spring : model_->springs()) {
+    unexplained_(spring.dof_address) +=
+        spring.stiffness_Nm_per_rad *
+        (kinematics.qpos()(spring.qpos_address) - m.qpos_spring[spring.qpos_address]);
+  }
   for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
     const int s = static_cast<int>(side);
     if (!model_->closures().empty()) {
-      SolveClosedChain(kinematics, inverse_dynamics, torque_Nm, side);
+      SolveClosedChain(kinematics, side);
       UpdateContact(side);
       continue;
     }
@@ -123,9 +115,7 @@ void ContactEstimator::Update(robot::Kinematics& kinematics, const control::Join
       const robot::JointIndex& joint = model_->leg(side, static_cast<robot::LegJoint>(j));
       const int dof = joint.dof_address;
       J.col(j) = jacobian.block<3, 1>(0, dof);
-      // What the joint torques and the joint damping do not explain is the ground's.
-      residual_Nm(j) =
-          inverse_dynamics(dof) - torque_Nm(joint.actuator_id) + m.dof_damping[dof] * qvel(dof);
+      residual_Nm(j) = unexplained_(dof);
     }
     // Damped least squares: a straight knee makes J J^T singular in the leg's axis.
     const Eigen::Matrix3d normal = J * J.transpose() + 1e-6 * Eigen::Matrix3d::Identity();

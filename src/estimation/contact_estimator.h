@@ -65,16 +65,15 @@ class ContactEstimator {
     Eigen::LDLT<Eigen::MatrixXd> solver;
   };
   void UpdateContact(robot::Side side);
-  void SolveClosedChain(robot::Kinematics& kinematics, const Eigen::VectorXd& inverse_dynamics,
-                        const control::JointVector& torque_Nm, robot::Side side);
+  void SolveClosedChain(robot::Kinematics& kinematics, robot::Side side);
 
   Eigen::VectorXd qacc_;  // nv, allocated once
   std::array<LegChain, 2> chains_;
-  std::vector<int> dof_actuator_;      // nv: the actuator driving a dof, or -1
-  std::vector<double> dof_stiffness_;  // nv: a spring's stiffness (N m/rad), or 0
-  std::vector<int> dof_spring_qpos_;   // nv: the spring's qpos address, or -1
-  robot::Jacobian3 jacobian_a_;        // 3 x nv, a closure's anchor on body1
-  robot::Jacobian3 jacobian_b_;        // and on body2
+  // nv: what the drives, the springs and the joint damping do not explain (the ground's and
+  // the rods' share), this tick.
+  Eigen::VectorXd unexplained_;
+  robot::Jacobian3 jacobian_a_;  // 3 x nv, a closure's anchor on body1
+  robot::Jacobian3 jacobian_b_;  // and on body2
   std::array<Eigen::Vector3d, 2> force_W_{Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero()};
   std::array<bool, 2> contact_{true, true};
 };

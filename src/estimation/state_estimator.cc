@@ -39,11 +39,10 @@ void StateEstimator::Initialize(const control::Measurement& m, const Eigen::Matr
   qpos_(4) = q.x();
   qpos_(5) = q.y();
   qpos_(6) = q.z();
-  for (int a = 0; a < control::kActuatorCount; ++a) {
-    qpos_(model_->actuated(a).qpos_address) = m.joint_position_rad(a);
-  }
-  SetPassiveJoints(m);
-  UpdateKinematics();
+  // The joints' rates are written too; only positions matter here (the feet's height).
+  control::WriteMeasuredJoints(*model_, m, qpos_, qvel_);
+  // Digit v3's rods are not measured: placed to close their loops (as the controller does).
+  kinematics_.UpdatePlacingRods(qpos_, qvel_);
   const double foot_z =
       0.5 * (kinematics_.site_pose(model_->sole_site(robot::Side::kLeft)).position_W.z() +
              kinematics_.site_pose(model_->sole_site(robot::Side::kRight)).position_W.z());
@@ -53,23 +52,6 @@ void StateEstimator::Initialize(const control::Measurement& m, const Eigen::Matr
   contact_.Reset(true);
   contact_time_s_ = {1.0, 1.0};
   initialized_ = true;
-}
-
-void StateEstimator::SetPassiveJoints(const control::Measurement& m) {
-  for (int p = 0; p < model_->passive_joint_count(); ++p) {
-    const robot::JointIndex& joint = model_->passive(p);
-    qpos_(joint.qpos_address) = m.passive_position_rad(p);
-    qvel_(joint.dof_address) = m.passive_velocity_radps(p);
-  }
-}
-
-void StateEstimator::UpdateKinematics() {
-  // Digit v3's rods are not measured: placed to close their loops (as the controller does).
-  if (model_->rods().empty()) {
-    kinematics_.Update(qpos_, qvel_);
-  } else {
-    kinematics_.UpdatePlacingRods(qpos_, qvel_);
-  }
 }
 
 const StateEstimate& StateEstimator::Update(const control::Measurement& m) {
@@ -92,13 +74,8 @@ const StateEstimate& StateEstimator::Update(const control::Measurement& m) {
   qpos_(6) = q.z();
   qvel_.head<3>() = filter_.velocity_W();
   qvel_.segment<3>(3) = m.imu_angular_velocity_B;
-  for (int a = 0; a < control::kActuatorCount; ++a) {
-    const robot::JointIndex& joint = model_->actuated(a);
-    qpos_(joint.qpos_address) = m.joint_position_rad(a);
-    qvel_(joint.dof_address) = m.joint_velocity_radps(a);
-  }
-  SetPassiveJoints(m);
-  UpdateKinematics();
+  control::WriteMeasuredJoints(*model_, m, qpos_, qvel_);
+  kinematics_.UpdatePlacingRods(qpos_, qvel_);
   if (dt_s > 0.0) {
     const double alpha = dt_s / (dt_s + settings_.joint_acceleration_filter_s);
     joint_acceleration_radps2_ +=

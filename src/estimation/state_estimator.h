@@ -66,10 +66,6 @@ class StateEstimator {
 
  private:
   void Initialize(const control::Measurement& m, const Eigen::Matrix3d& R_WB);
-  // The passive joints' encoders (Digit v3: shin, tarsus, toe pitch / roll, heel spring) into
-  // qpos_ / qvel_, then the kinematics with the rods placed.
-  void SetPassiveJoints(const control::Measurement& m);
-  void UpdateKinematics();
 
   const robot::RobotModel* model_;
   EstimatorKind kind_;
