@@ -52,6 +52,8 @@ nlohmann::json BenchIk(int repetitions, robot::RobotKind kind) {
   // IK's work does not depend on where in the gait the robot is, only on the active set.
   std::vector<double> tick_us;
   std::vector<double> qp_us;
+  std::vector<double> kinematics_us;  // the tick's first part: the model updated, rods placed
+  kinematics_us.reserve(repetitions);
   tick_us.reserve(repetitions);
   qp_us.reserve(repetitions);
   std::unique_ptr<qp::DenseQpSolver> resolver;  // sized on the first problem (base eliminated)
@@ -67,6 +69,7 @@ nlohmann::json BenchIk(int repetitions, robot::RobotKind kind) {
     targets.stance = i % 2 == 0 ? robot::Side::kLeft : robot::Side::kRight;
     const Clock::time_point start = Clock::now();
     kinematics.UpdatePlacingRods(qpos, qvel);
+    const Clock::time_point updated = Clock::now();
     targets.com_position_W = kinematics.com_position_W() + Eigen::Vector3d(0.0, 0.0, -0.01);
     targets.swing_position_W =
         kinematics.site_pose(model.sole_site(robot::Other(targets.stance))).position_W +
@@ -77,6 +80,7 @@ nlohmann::json BenchIk(int repetitions, robot::RobotKind kind) {
       throw RunError(std::string("bench ik: QP status ") + qp::ToString(result.status));
     }
     tick_us.push_back(std::chrono::duration<double, std::micro>(end - start).count());
+    kinematics_us.push_back(std::chrono::duration<double, std::micro>(updated - start).count());
     // The QP alone, cold, on the problem just built: its share of the tick.
     const Clock::time_point qp_start = Clock::now();
     const qp::DenseQpProblem& problem = ik.last_problem(false);
@@ -93,6 +97,7 @@ nlohmann::json BenchIk(int repetitions, robot::RobotKind kind) {
   json["ik_tick_median_us"] = median;
   json["ik_tick_p99_us"] = Percentile(tick_us, 0.99);
   json["ik_tick_max_us"] = Percentile(tick_us, 1.0);
+  json["kinematics_update_median_us"] = Percentile(kinematics_us, 0.5);
   json["qp_solve_median_us"] = Percentile(qp_us, 0.5);
   json["qp_share"] = Percentile(qp_us, 0.5) / median;
   json["repetitions"] = repetitions;

@@ -1,6 +1,7 @@
 #include "ik/ik_solver.h"
 
 #include <cmath>
+#include <cstddef>
 #include <limits>
 #include <stdexcept>
 
@@ -8,6 +9,12 @@ namespace lipwalk::ik {
 namespace {
 
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+// Every equality row of the constraint fixes one coordinate (a passive joint's rate).
+bool Pins(const Constraint& constraint) {
+  return constraint.equality_rows() > 0 &&
+         constraint.pinned_dof_count() == constraint.equality_rows();
+}
 
 }  // namespace
 
@@ -36,6 +43,11 @@ void IkSolver::set_eliminate_base(bool eliminate) {
   eliminate_base_ = eliminate;
 }
 
+void IkSolver::set_eliminate_equalities(bool eliminate) {
+  RequireOpen();
+  eliminate_equalities_ = eliminate;
+}
+
 void IkSolver::Finalize() {
   RequireOpen();
   int dense_rows = 0;
@@ -53,6 +65,9 @@ void IkSolver::Finalize() {
   task_targets_.setZero(dense_rows);
   coordinate_targets_.setZero(coordinate_rows);
   pinned_.assign(nv_, 0);
+  if (eliminate_equalities_ && !eliminate_base_) {
+    throw std::logic_error("IkSolver: equality elimination needs the base eliminated");
+  }
   if (!eliminate_base_) {
     problem_.Resize(nv_, equalities, inequalities);
     qp_solver_ = std::make_unique<qp::DenseQpSolver>(nv_, equalities, inequalities, options_);
@@ -79,12 +94,31 @@ void IkSolver::Finalize() {
   full_upper_.setZero(nv_);
   base_map_.setZero(kBaseDofs, joints);
   base_offset_.setZero();
-  reduced_rows_.setZero(dense_rows + base_coordinate_rows, joints);
-  reduced_targets_.setZero(dense_rows + base_coordinate_rows);
+  const int rest = equalities - kBaseDofs;
+  const int max_rows = dense_rows + base_coordinate_rows;
+  joint_problem_.Resize(joints, max_rows, rest, inequalities);
   full_solution_.setZero(nv_);
-  problem_.Resize(joints, equalities - kBaseDofs, inequalities);
-  qp_solver_ = std::make_unique<qp::DenseQpSolver>(joints, equalities - kBaseDofs, inequalities,
-                                                   options_);
+  if (eliminate_equalities_ && rest > 0) {
+    if (rest >= joints) {
+      throw std::logic_error("IkSolver: more equality rows than joint coordinates to eliminate");
+    }
+    // Rows that pin one coordinate each fix it; the others (closures, a second contact) are
+    // solved for chosen coordinates.
+    int fixing = 0;
+    for (std::size_t c = 1; c < constraints_.size(); ++c) {
+      if (Pins(*constraints_[c])) fixing += constraints_[c]->equality_rows();
+    }
+    const int general = rest - fixing;
+    elimination_ =
+        std::make_unique<qp::EqualityElimination>(joints, max_rows, fixing, general, inequalities);
+    joint_solution_.setZero(joints);
+    problem_.Resize(joints - rest, 0, inequalities + general);
+    qp_solver_ =
+        std::make_unique<qp::DenseQpSolver>(joints - rest, 0, inequalities + general, options_);
+    return;
+  }
+  problem_.Resize(joints, rest, inequalities);
+  qp_solver_ = std::make_unique<qp::DenseQpSolver>(joints, rest, inequalities, options_);
 }
 
 void IkSolver::Build(robot::Kinematics& kinematics,
@@ -184,7 +218,7 @@ void IkSolver::BuildReduced(robot::Kinematics& kinematics,
                             const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
   constexpr int b = kBaseDofs;
   const int joints = nv_ - b;
-  qp::DenseQpProblem& problem = problem_;
+  qp::LeastSquaresQp& problem = joint_problem_;  // the QP on qdot_j, in least-squares form
 
   // --- Constraints over all coordinates --------------------------------------------------------
   int equality = 0;
@@ -199,6 +233,12 @@ void IkSolver::BuildReduced(robot::Kinematics& kinematics,
     }
     for (int k = 0; k < constraint->pinned_dof_count(); ++k) {
       pinned_[constraint->pinned_dof(k)] = 1;
+    }
+    // The rows after the base's: fixing (a later constraint that pins) or general.
+    const bool pins = constraint != constraints_.front() && Pins(*constraint);
+    for (int row = 0; row < eq_rows; ++row) {
+      const int rest_row = equality - eq_rows + row - b;
+      if (rest_row >= 0) problem.eq_fixes[rest_row] = pins ? constraint->pinned_dof(row) - b : -1;
     }
     const int ineq_rows = constraint->inequality_rows();
     if (ineq_rows > 0) {
@@ -258,15 +298,15 @@ void IkSolver::BuildReduced(robot::Kinematics& kinematics,
   task_row_count_ = count;
   {
     const auto rows = task_rows_.topRows(count);
-    reduced_rows_.topRows(count) = rows.rightCols(joints);
-    reduced_rows_.topRows(count).noalias() += rows.leftCols<b>() * base_map_;
-    reduced_targets_.head(count) = task_targets_.head(count);
-    reduced_targets_.head(count).noalias() -= rows.leftCols<b>() * base_offset_;
+    problem.rows.topRows(count) = rows.rightCols(joints);
+    problem.rows.topRows(count).noalias() += rows.leftCols<b>() * base_map_;
+    problem.targets.head(count) = task_targets_.head(count);
+    problem.targets.head(count).noalias() -= rows.leftCols<b>() * base_offset_;
   }
   int reduced_count = count;
   // Coordinate rows: on the diagonal for a joint, a dense row base_map_.row(dof) for the base.
-  problem.hessian.setZero();
-  problem.gradient.setZero();
+  problem.diagonal_weight.setZero();
+  problem.diagonal_linear.setZero();
   for (Task* task : tasks_) {
     if (!task->is_coordinate_task()) continue;
     const int rows = task->rows();
@@ -276,32 +316,37 @@ void IkSolver::BuildReduced(robot::Kinematics& kinematics,
       const int dof = task->coordinate_dof(row);
       const double weight = task->weight(row);
       if (dof >= b) {
-        problem.hessian(dof - b, dof - b) += weight;
-        problem.gradient(dof - b) -= weight * target(row);
+        problem.diagonal_weight(dof - b) += weight;
+        problem.diagonal_linear(dof - b) += weight * target(row);
       } else {
         const double scale = std::sqrt(weight);
-        reduced_rows_.row(reduced_count) = scale * base_map_.row(dof);
-        reduced_targets_(reduced_count) = scale * (target(row) - base_offset_(dof));
+        problem.rows.row(reduced_count) = scale * base_map_.row(dof);
+        problem.targets(reduced_count) = scale * (target(row) - base_offset_(dof));
         ++reduced_count;
       }
     }
   }
-  const auto rows = reduced_rows_.topRows(reduced_count);
-  problem.hessian.noalias() += rows.transpose() * rows;
-  problem.gradient.noalias() -= rows.transpose() * reduced_targets_.head(reduced_count);
+  problem.row_count = reduced_count;
+  if (elimination_ == nullptr) {
+    problem.ToDense(&problem_);
+    return;
+  }
+  elimination_failed_ = !elimination_->Eliminate(problem, &problem_);
 }
 
 qp::QpResult IkSolver::Solve(robot::Kinematics& kinematics,
                              const Eigen::Ref<const Eigen::VectorXd>& qpos_reference) {
   Build(kinematics, qpos_reference);
   if (!eliminate_base_) return qp_solver_->Solve(problem_);
-  if (base_bounded_) {
+  if (base_bounded_ || (elimination_ != nullptr && elimination_failed_)) {
     qp::QpResult invalid;
     invalid.status = qp::QpStatus::kInvalidInput;
     return invalid;
   }
   const qp::QpResult result = qp_solver_->Solve(problem_);
-  const Eigen::VectorXd& joints = qp_solver_->solution();
+  if (elimination_ != nullptr) elimination_->Expand(qp_solver_->solution(), joint_solution_);
+  const Eigen::VectorXd& joints =
+      elimination_ != nullptr ? joint_solution_ : qp_solver_->solution();
   full_solution_.tail(nv_ - kBaseDofs) = joints;
   full_solution_.head<kBaseDofs>() = base_offset_;
   full_solution_.head<kBaseDofs>().noalias() += base_map_ * joints;

@@ -22,6 +22,12 @@
 // problem in the joint velocities qdot_j only (nv - 6 variables, 6 equalities fewer), whose
 // solution solution() expands back to all nv coordinates. problem() is that reduced QP. The base
 // must be unbounded (a finite bound on a base coordinate gives kInvalidInput).
+//
+// Equality elimination (set_eliminate_equalities(true), with the base eliminated): the other
+// equality rows (pinned coordinates, loop closures, a second contact) are solved for as many
+// dependent joint coordinates (qp/equality_elimination.h), and the QP is the same problem in
+// the independent ones, without equality rows: on Digit v3 24 variables instead of 48 with 24
+// equality rows. An equality set without full row rank gives kInvalidInput.
 
 #include <memory>
 #include <vector>
@@ -32,6 +38,7 @@
 #include "ik/constraint.h"
 #include "ik/task.h"
 #include "qp/dense_qp.h"
+#include "qp/equality_elimination.h"
 #include "robot/kinematics.h"
 
 namespace lipwalk::ik {
@@ -50,6 +57,8 @@ class IkSolver {
   void AddConstraint(Constraint* constraint);
   void set_eliminate_base(bool eliminate);
   bool eliminate_base() const { return eliminate_base_; }
+  void set_eliminate_equalities(bool eliminate);
+  bool eliminate_equalities() const { return eliminate_equalities_; }
   void Finalize();
   bool finalized() const { return qp_solver_ != nullptr; }
 
@@ -66,7 +75,8 @@ class IkSolver {
   const Eigen::VectorXd& solution() const {
     return eliminate_base_ ? full_solution_ : qp_solver_->solution();
   }
-  // The QP solved: in the joint velocities (qvel coordinates 6..nv-1) when the base is eliminated.
+  // The QP solved: in the joint velocities (qvel coordinates 6..nv-1) when the base is
+  // eliminated, in the independent ones among them when the equalities are too.
   const qp::DenseQpProblem& problem() const { return problem_; }
   qp::DenseQpSolver& qp_solver() { return *qp_solver_; }
   const std::vector<Task*>& tasks() const { return tasks_; }
@@ -109,9 +119,16 @@ class IkSolver {
   // qdot_b = base_map_ qdot_j + base_offset_.
   Eigen::Matrix<double, kBaseDofs, Eigen::Dynamic> base_map_;
   Eigen::Matrix<double, kBaseDofs, 1> base_offset_;
-  RowMajorMatrix reduced_rows_;  // the dense task rows (and base coordinate rows) on qdot_j
-  Eigen::VectorXd reduced_targets_;
+  // The problem on qdot_j: dense task rows and base coordinate rows, the joints' coordinate
+  // terms on the diagonal, the remaining equalities.
+  qp::LeastSquaresQp joint_problem_;
   Eigen::VectorXd full_solution_;
+
+  // Equality elimination (null when off, or when no equality row is left after the base).
+  bool eliminate_equalities_ = false;
+  std::unique_ptr<qp::EqualityElimination> elimination_;
+  bool elimination_failed_ = false;  // the last Build() found the equalities rank deficient
+  Eigen::VectorXd joint_solution_;
 };
 
 }  // namespace lipwalk::ik

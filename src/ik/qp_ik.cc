@@ -87,6 +87,11 @@ struct QpInverseKinematics::WalkingSets {
     // The stance contact (the first constraint) ties the base to the joints: a QP in the joint
     // velocities only, the same problem with 6 variables and 6 equalities fewer.
     single_support.set_eliminate_base(true);
+    // Closed chains: their loop rows (and the pinned springs and stance toe motors) solved for
+    // dependent joints, so that the QP has no equality rows. The open-chain robot's two pinned
+    // ankle rows are left to the QP: a change of rounding in the runs it was tuned on, for
+    // nothing measurable (bench ik).
+    single_support.set_eliminate_equalities(!model.closures().empty());
     single_support.Finalize();
 
     for (Task* task : std::initializer_list<Task*>{&com_standing, &torso, &damping, &posture}) {
@@ -97,6 +102,7 @@ struct QpInverseKinematics::WalkingSets {
     add_chain_constraints(double_support);
     double_support.AddConstraint(&limits);
     double_support.set_eliminate_base(true);
+    double_support.set_eliminate_equalities(!model.closures().empty());
     double_support.Finalize();
   }
 

@@ -8,9 +8,24 @@
 
 #include <Eigen/Core>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <memory>
 #include <random>
+#include <string>
+#include <vector>
 
+#include "ik/com_task.h"
+#include "ik/damping_task.h"
+#include "ik/frame_contact_constraint.h"
+#include "ik/frame_orientation_task.h"
+#include "ik/frame_position_task.h"
+#include "ik/ik_solver.h"
+#include "ik/joint_limit_constraint.h"
+#include "ik/passive_joint_constraint.h"
 #include "ik/point_coincidence_constraint.h"
+#include "ik/posture_task.h"
 #include "ik/qp_ik.h"
 #include "robot/kinematics.h"
 #include "robot/loop_closure.h"
@@ -153,6 +168,129 @@ TEST_P(DigitV3SingleSupport, ReachesTheSwingTargetThroughTheChainsKeepingThemClo
   EXPECT_LT(out.stance_drift_m, 1e-4);
   EXPECT_LT(out.max_spring_motion_rad, 1e-12);      // held still: zero rate (to rounding)
   EXPECT_LT(out.max_stance_toe_motion_rad, 1e-12);  // limp: the measured rate, zero here
+}
+
+// The walking single-support set on Digit v3, its equalities (stance contact, pinned stance toe
+// motors and springs, the six closures) either kept as QP rows or eliminated for dependent joints.
+struct SingleSupportSet {
+  explicit SingleSupportSet(bool eliminate)
+      : com(1.0, 1.0),
+        torso(Model().torso_site(), 100.0, 20.0),
+        swing_position(Model().sole_site(Side::kRight), 100.0, 30.0),
+        swing_orientation(Model().sole_site(Side::kRight), 30.0, 20.0),
+        damping(Model(), 1e-3),
+        posture(Model(), 0.01, 5.0),
+        stance_contact(Model(), Model().sole_site(Side::kLeft)),
+        passive_ankle({Model().leg(Side::kLeft, robot::kFootMotorA),
+                       Model().leg(Side::kLeft, robot::kFootMotorB)}),
+        springs(Model().springs(), PassiveJointConstraint::Rate::kHeldStill),
+        limits(Model(), kDt),
+        solver(Model().nv()) {
+    com.set_weight(2, 100.0);
+    com.set_gain(2, 10.0);
+    for (const robot::LoopClosure& c : Model().closures()) {
+      closures.push_back(std::make_unique<PointCoincidenceConstraint>(
+          Model(),
+          BodyPoint{c.body1, Eigen::Vector3d(c.anchor1_B[0], c.anchor1_B[1], c.anchor1_B[2])},
+          BodyPoint{c.body2, Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2])}));
+    }
+    for (Task* task : std::vector<Task*>{&com, &torso, &swing_position, &swing_orientation,
+                                         &damping, &posture}) {
+      solver.AddTask(task);
+    }
+    solver.AddConstraint(&stance_contact);
+    solver.AddConstraint(&passive_ankle);
+    solver.AddConstraint(&springs);
+    for (auto& closure : closures) solver.AddConstraint(closure.get());
+    solver.AddConstraint(&limits);
+    solver.set_eliminate_base(true);
+    solver.set_eliminate_equalities(eliminate);
+    solver.Finalize();
+  }
+  void Set(Side stance, const Kinematics& kinematics, const Eigen::Vector3d& com_W,
+           const Eigen::Vector3d& swing_shift_W) {
+    const Side swing = robot::Other(stance);
+    stance_contact.set_site(Model().sole_site(stance));
+    passive_ankle.set_joint(0, Model().leg(stance, robot::kFootMotorA));
+    passive_ankle.set_joint(1, Model().leg(stance, robot::kFootMotorB));
+    com.set_target(com_W, Eigen::Vector3d::Zero());
+    torso.set_target(Eigen::Quaterniond::Identity(), Eigen::Vector3d::Zero());
+    const robot::FramePose sole = kinematics.site_pose(Model().sole_site(swing));
+    swing_position.set_site(Model().sole_site(swing));
+    swing_position.set_target(sole.position_W + swing_shift_W, Eigen::Vector3d(0.2, 0.0, 0.1));
+    swing_orientation.set_site(Model().sole_site(swing));
+    swing_orientation.set_target(sole.orientation_W(), Eigen::Vector3d::Zero());
+  }
+
+  ComPositionTask com;
+  FrameOrientationTask torso;
+  FramePositionTask swing_position;
+  FrameOrientationTask swing_orientation;
+  DampingTask damping;
+  JointPostureTask posture;
+  FrameContactConstraint stance_contact;
+  PassiveJointConstraint passive_ankle;
+  PassiveJointConstraint springs;
+  std::vector<std::unique_ptr<PointCoincidenceConstraint>> closures;
+  JointLimitConstraint limits;
+  IkSolver solver;
+};
+
+// Eliminating the chains' equalities is a change of coordinates, not of the problem: the same
+// qdot_d, to rounding, every tick of a closed loop through both stances (a stance switch moves
+// the pinned toe motors to the other leg) with measured toe rates, far targets (joint velocity
+// bounds active) and near ones; the expanded solution keeps every equality row.
+TEST(DigitV3Closures, EliminatedEqualitiesGiveTheSameQdotAsTheQpRows) {
+  const RobotModel& model = Model();
+  SingleSupportSet kept(false);
+  SingleSupportSet eliminated(true);
+  ASSERT_EQ(eliminated.solver.problem().num_equalities(), 0);
+  ASSERT_EQ(eliminated.solver.problem().num_variables(),
+            kept.solver.problem().num_variables() - kept.solver.problem().num_equalities());
+  Kinematics kinematics(model);
+  Eigen::VectorXd qpos = StandQpos(model);
+  Eigen::VectorXd qvel = Eigen::VectorXd::Zero(model.nv());
+  std::mt19937_64 rng(21);
+  std::normal_distribution<double> normal(0.0, 1.0);
+  kinematics.UpdatePlacingRods(qpos, qvel);
+  const Eigen::Vector3d com0 = kinematics.com_position_W();
+  double largest_error = 0.0;
+  int active_bounds = 0;
+  for (int tick = 0; tick < 400; ++tick) {
+    const Side stance = (tick / 100) % 2 == 0 ? Side::kLeft : Side::kRight;
+    const double reach = tick % 100 < 40 ? 0.3 : 0.0;
+    const Eigen::Vector3d com_W = com0 + Eigen::Vector3d(0.01 + reach, 0.0, -0.01 - reach);
+    const Eigen::Vector3d swing_shift_W(0.05 + reach, 0.0, 0.03);
+    // The stance toe motors move as measured: give them a rate of their own.
+    for (robot::LegJoint j : {robot::kFootMotorA, robot::kFootMotorB}) {
+      qvel(model.leg(stance, j).dof_address) = 0.3 * normal(rng);
+    }
+    kinematics.UpdatePlacingRods(qpos, qvel);
+    kept.Set(stance, kinematics, com_W, swing_shift_W);
+    eliminated.Set(stance, kinematics, com_W, swing_shift_W);
+    ASSERT_EQ(kept.solver.Solve(kinematics, qpos).status, qp::QpStatus::kSolved) << tick;
+    ASSERT_EQ(eliminated.solver.Solve(kinematics, qpos).status, qp::QpStatus::kSolved) << tick;
+    const Eigen::VectorXd& x = kept.solver.solution();
+    const Eigen::VectorXd& y = eliminated.solver.solution();
+    const double error = (x - y).cwiseAbs().maxCoeff() / (1.0 + x.cwiseAbs().maxCoeff());
+    largest_error = std::max(largest_error, error);
+    EXPECT_LT(error, 1e-8) << "tick " << tick;
+    const qp::DenseQpProblem& rows = kept.solver.problem();
+    const Eigen::VectorXd y_joints = y.tail(model.nv() - 6);
+    EXPECT_LT((rows.eq_matrix * y_joints - rows.eq_rhs).cwiseAbs().maxCoeff(), 1e-9) << tick;
+    for (int i = 0; i < rows.num_variables(); ++i) {
+      if (std::isfinite(rows.lower(i)) && (std::abs(x(6 + i) - rows.lower(i)) < 1e-9 ||
+                                           std::abs(x(6 + i) - rows.upper(i)) < 1e-9)) {
+        ++active_bounds;
+      }
+    }
+    Eigen::VectorXd step = x;
+    mj_integratePos(&model.mj(), qpos.data(), step.data(), kDt);
+  }
+  EXPECT_GT(active_bounds, 20);
+  char text[32];
+  std::snprintf(text, sizeof(text), "%.3g", largest_error);
+  RecordProperty("largest_relative_error", text);
 }
 
 INSTANTIATE_TEST_SUITE_P(BothStances, DigitV3SingleSupport,

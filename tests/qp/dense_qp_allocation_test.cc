@@ -14,6 +14,7 @@
 
 #include "../common/heap_counter.h"
 #include "qp/dense_qp.h"
+#include "qp/equality_elimination.h"
 #include "qp_testing.h"
 
 namespace lipwalk::qp {
@@ -102,6 +103,55 @@ TEST(DenseQpAllocationTest, SolveAllocatesNothingOnAnyPath) {
   EXPECT_EQ(result.status, QpStatus::kSolved);
   EXPECT_EQ(AllocationsDuring(bounds_solver, bounds_only, QpStart::kWarm, &result), 0);
   EXPECT_EQ(result.status, QpStatus::kSolved);
+}
+
+// EqualityElimination in the IK's tick: the first choice, a kept one, a new one after a unit row
+// moved (a stance switch), a refused rank-deficient E, and Expand.
+TEST(DenseQpAllocationTest, EqualityEliminationAllocatesNothing) {
+  if (!HeapCounter::Available()) GTEST_SKIP() << "the malloc counter needs glibc and no sanitizer";
+  std::mt19937_64 rng(61);
+  const int n = 30, rows = 12, m = 10, general = 4;
+  LeastSquaresQp qp;
+  qp.Resize(n, rows, m, general);
+  qp.row_count = rows;
+  qp.rows = testing::Gaussian(rng, rows, n);
+  qp.targets = testing::Gaussian(rng, rows, 1);
+  qp.diagonal_weight.setConstant(0.1);
+  qp.eq_matrix = testing::Gaussian(rng, m, n);
+  qp.eq_matrix.row(0).setZero();
+  qp.eq_matrix(0, 3) = 1.0;
+  qp.eq_fixes[0] = 3;
+  qp.ineq_matrix = testing::Gaussian(rng, general, n);
+  qp.ineq_upper.setConstant(1.0);
+  qp.lower.setConstant(-2.0);
+  qp.upper.setConstant(2.0);
+  LeastSquaresQp moved = qp;
+  moved.eq_matrix.col(3).setZero();
+  for (int k = 0; k < n; ++k) moved.eq_matrix(0, k) = 0.0;
+  LeastSquaresQp deficient = qp;
+  deficient.eq_matrix.row(2) = deficient.eq_matrix.row(1);
+  EqualityElimination elimination(n, rows, 1, m - 1, general);
+  DenseQpProblem reduced(n - m, 0, general + m - 1);
+  Eigen::VectorXd x(n);
+  const Eigen::VectorXd z = Eigen::VectorXd::Ones(n - m);
+  const long before = HeapAllocations();
+  const bool first = elimination.Eliminate(qp, &reduced);
+  const bool kept = elimination.Eliminate(qp, &reduced);
+  // The fixing row moved to the first coordinate the first choice left independent.
+  int free_coordinate = 0;
+  while (elimination.variable_of()[free_coordinate] < 0) ++free_coordinate;
+  moved.eq_matrix(0, free_coordinate) = 1.0;
+  moved.eq_fixes[0] = free_coordinate;
+  const bool again = elimination.Eliminate(moved, &reduced);
+  const bool refused = elimination.Eliminate(deficient, &reduced);
+  elimination.Expand(z, x);
+  const long allocations = HeapAllocations() - before;
+  EXPECT_TRUE(first);
+  EXPECT_TRUE(kept);
+  EXPECT_TRUE(again);
+  EXPECT_FALSE(refused);
+  EXPECT_GE(elimination.choices(), 2);
+  EXPECT_EQ(allocations, 0);
 }
 
 }  // namespace
