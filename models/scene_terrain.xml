@@ -1,7 +1,7 @@
 <!-- The world for terrain experiments: the Digit-like robot on a height field whose heights are
      filled in code (sim::ApplyWorld, from the configuration's world.terrain: a slope, a cross
      slope, a step or seeded bumps after a flat start area; kind flat fills it level at z = 0).
-     The field spans x in [-2, 12] m, y in [-2, 2] m on a 2 cm grid, heights in [-1.5, 1.5] m
+     The field spans x in [-2, 12] m, y in [-2, 2] m on a 2 cm grid, heights in [-3, 3] m (a 20 deg slope rises 2.9 m over 8 m)
      (normalized data 0.5 is z = 0). The plane "floor" lies below it (the runner needs a floor
      geom; it only catches a robot that leaves the field). -->
 <mujoco model="digit_like_terrain">
@@ -16,14 +16,14 @@
     <texture name="grid" type="2d" builtin="checker" width="512" height="512"
              rgb1="0.82 0.84 0.86" rgb2="0.70 0.72 0.75"/>
     <material name="grid" texture="grid" texrepeat="1 1" texuniform="true" reflectance="0.05"/>
-    <hfield name="terrain" nrow="201" ncol="701" size="7 2 3 0.1"/>
+    <hfield name="terrain" nrow="201" ncol="701" size="7 2 6 0.1"/>
   </asset>
 
   <worldbody>
     <light pos="0 0 4" dir="0 0 -1" directional="true"/>
-    <geom name="terrain" type="hfield" hfield="terrain" pos="5 0 -1.5" material="grid"
+    <geom name="terrain" type="hfield" hfield="terrain" pos="5 0 -3" material="grid"
           contype="1" conaffinity="2" friction="1.0 0.02 0.002" condim="3"/>
-    <geom name="floor" type="plane" size="0 0 0.05" pos="0 0 -1.7" material="grid" contype="1"
+    <geom name="floor" type="plane" size="0 0 0.05" pos="0 0 -3.2" material="grid" contype="1"
           conaffinity="2" friction="1.0 0.02 0.002" condim="3"/>
   </worldbody>
 

@@ -35,6 +35,8 @@ PAPER = {
                         "(simulation); 0.12 at 80 s -> 0.08 at 276 s on hardware",
     "robustness": "not in the paper; anchor: a Digit simulation study recovered from 15 N*s "
                   "sagittal and 7.5 N*s lateral while stepping",
+    "terrain": "not in the paper (it walks flat ground); anchors: blind Digit / ALIP controllers "
+               "walk 15-20 deg slopes in simulation",
     "envelope": "not in the paper (it walks at up to 0.3 m/s, straight); anchors: open "
                 "controllers and learned Digit policies walk -1.0 to 1.5 m/s, 0.5 m/s sideways, "
                 "and turn",
@@ -420,6 +422,78 @@ def write_robustness_report(exp_dir, manifest, results):
         f.write("\n".join(lines))
 
 
+# `lipwalk experiment terrain`: no logged runs; experiment.json holds every walk (case, seed,
+# whether and when it fell, where it ended, the runner's mean velocity over the last 10 s).
+
+def results_terrain(manifest):
+    cases = {}
+    for spec in manifest["cases"]:
+        runs = [r for r in manifest["runs"] if r["case"] == spec["name"]]
+        survived = [r for r in runs if not r["fell"]]
+        speeds = [r["mean_vx_mps"] for r in survived if r["mean_vx_mps"] is not None]
+        cases[spec["name"]] = {
+            "group": spec["group"], "label": spec["label"], "trials": len(runs),
+            "survived": len(survived),
+            "rate": len(survived) / len(runs) if runs else None,
+            "mean_vx_mps": sum(speeds) / len(speeds) if speeds else None,
+            "fall_times_s": [r["fall_time_s"] for r in runs if r["fell"]],
+            "fall_x_m": [r["end_xy_m"][0] for r in runs if r["fell"]],
+            "early_touchdowns_mean": (sum(r["early_touchdowns"] for r in runs) / len(runs)
+                                      if runs else None),
+            "late_touchdowns_mean": (sum(r["safety"]["late_touchdowns"] for r in runs) / len(runs)
+                                     if runs else None)}
+    failing = [name for name, c in cases.items() if c["survived"] < c["trials"]]
+    return {"seed": manifest["seed"], "quick": manifest["quick"],
+            "trials_per_case": manifest["trials_per_case"], "cases": cases,
+            "failing_cases": failing}
+
+
+def plot_terrain(results, out_path):
+    plt, _, note = load_pyplot("terrain survival")
+    if note:
+        return note
+    names = list(results["cases"])
+    rates = [100.0 * (results["cases"][n]["rate"] or 0.0) for n in names]
+    fig, ax = plt.subplots(figsize=(9, 4.5))
+    ax.bar(range(len(names)), rates, color="tab:blue")
+    ax.set_xticks(range(len(names)))
+    ax.set_xticklabels(names, rotation=45, ha="right", fontsize=8)
+    ax.set_ylabel("survived 30 s (%)")
+    ax.set_ylim(0, 105)
+    ax.set_title(f"Blind walking at 0.3 m/s: survival over {results['trials_per_case']} seeds "
+                 f"per case", fontsize=10)
+    ax.grid(alpha=0.3, axis="y")
+    fig.tight_layout()
+    report.save_figure(plt, fig, out_path)
+    return None
+
+
+def write_terrain_report(exp_dir, manifest, results):
+    lines = ["# Experiment terrain", "", manifest["description"], "",
+             f"Reproduce: `lipwalk experiment terrain --out DIR --trials "
+             f"{results['trials_per_case']}{' --quick' if results['quick'] else ''}` (seeds "
+             f"{results['seed']}.., configs/experiments/terrain.yaml and terrain-cases.yaml; the "
+             f"results do not depend on --threads).", ""]
+    if results["quick"]:
+        lines += ["**Quick version** (`--quick`): one seed, 12 s; a smoke test.", ""]
+    lines += ["| case | survived | mean vx of survivors (m/s) | falls at t (s) | falls at x (m) "
+              "| early / late touchdowns per walk |", "|---|---|---|---|---|---|"]
+    for name, c in results["cases"].items():
+        times = ", ".join(fmt(t, 1) for t in c["fall_times_s"][:6]) or "-"
+        xs = ", ".join(fmt(x, 2) for x in c["fall_x_m"][:6]) or "-"
+        lines.append(f"| {name}: {md_escape(c['label'])} | {c['survived']}/{c['trials']} | "
+                     f"{fmt(c['mean_vx_mps'])} | {times} | {xs} | "
+                     f"{fmt(c['early_touchdowns_mean'], 1)} / {fmt(c['late_touchdowns_mean'], 1)} |")
+    lines += [""] + image(exp_dir, "plots/terrain_survival.png", "survival per terrain case")
+    if results.get("figure_note"):
+        lines += [results["figure_note"], ""]
+    failing = results["failing_cases"]
+    lines += ["Cases with a fall: " + (", ".join(failing) if failing else "none") + ".", "",
+              "The numbers are in `results.json`; every walk is in `experiment.json`.", ""]
+    with open(os.path.join(exp_dir, "report.md"), "w") as f:
+        f.write("\n".join(lines))
+
+
 # `lipwalk experiment envelope`: no logged runs; experiment.json holds every walk of the sweep
 # (its command, whether it fell, and the walk runner's heading-frame means over the last 10 s).
 
@@ -581,6 +655,17 @@ def main_robustness(exp_dir, manifest):
     return 0
 
 
+def main_terrain(exp_dir, manifest):
+    results = {"experiment": "terrain", "description": manifest["description"],
+               "paper": PAPER["terrain"]}
+    results.update(results_terrain(manifest))
+    write_sweep_results(exp_dir, manifest, results, plot_terrain, "terrain_survival.png",
+                        write_terrain_report)
+    print(json.dumps({name: f"{c['survived']}/{c['trials']}"
+                      for name, c in results["cases"].items()}, indent=2))
+    return 0
+
+
 def main_envelope(exp_dir, manifest):
     results = {"experiment": "envelope", "description": manifest["description"],
                "paper": PAPER["envelope"]}
@@ -697,7 +782,8 @@ def main(argv):
     if os.path.isfile(manifest_path):
         with open(manifest_path) as f:
             early = json.load(f)
-        sweep = {"robustness": main_robustness, "envelope": main_envelope}.get(
+        sweep = {"robustness": main_robustness, "envelope": main_envelope,
+                 "terrain": main_terrain}.get(
             early.get("experiment"))
         if sweep:
             try:

@@ -8,6 +8,7 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <cstdint>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -83,6 +84,13 @@ const std::vector<Experiment>& Experiments() {
        "frontal regulator on and off.",
        {},
        {}},
+      // Not a list of logged walks: many unlogged ones, run by RunTerrain below.
+      {"terrain",
+       "Blind walking on uneven ground at 0.3 m/s for 30 s (no map): slopes up and down along "
+       "the walking direction, a cross slope, single steps up and down, seeded random bumps; "
+       "each case over several seeds (sensor noise and bumps), survival and speed per case.",
+       {},
+       {}},
   };
   return experiments;
 }
@@ -108,7 +116,8 @@ struct ExperimentOptions {
   std::string out_dir;  // empty: out/experiments/NAME
   std::vector<std::string> overrides;
   bool quiet = false;
-  bool quick = false;  // robustness, envelope: a few walks only (the ctest's version)
+  bool quick = false;  // robustness, envelope, terrain: a few walks only (the ctest's version)
+  int trials = 20;     // terrain: seeds per case
   int threads = 2;     // robustness, envelope: walks in parallel (the results do not depend on it)
 };
 
@@ -281,6 +290,100 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
   return WriteManifestAndResults(manifest, out_dir, options.quiet);
 }
 
+// --- `lipwalk experiment terrain` ----------------------------------------------------------
+
+int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
+  const fs::path config_dir = DataDir() / "configs" / "experiments";
+  const config::WalkConfig base_config =
+      LoadExperimentConfig(config_dir / "terrain.yaml", options.overrides);
+  const fs::path cases_path = config_dir / "terrain-cases.yaml";
+  if (!fs::is_regular_file(cases_path)) {
+    throw RunError("the experiment's configuration " + cases_path.string() + " is missing");
+  }
+  const std::vector<config::ConfigCase> cases =
+      config::LoadConfigCases(cases_path.string(), DataDir().string());
+  if (options.trials < 1) {
+    throw InputError("--trials " + std::to_string(options.trials) + ": expected at least 1");
+  }
+  const fs::path out_dir = PrepareExperimentDir(experiment, options);
+  const int threads = std::clamp(options.threads, 1, 2);
+  const int trials = options.quick ? 1 : options.trials;
+
+  // Trial i of every case walks with seed sim.seed + i (the sensor noise, the bumps) and the
+  // terrain starting a seeded distance further (within one stride), so that the robot meets it
+  // at a different gait phase: the walks are otherwise deterministic.
+  struct TerrainRun {
+    const config::ConfigCase* spec;
+    int trial;
+    std::uint64_t seed;
+    double start_x_m;
+  };
+  constexpr double kStartJitter_m = 0.3;
+  std::mt19937_64 start_rng(base_config.sim.seed);
+  std::uniform_real_distribution<double> start_jitter(0.0, kStartJitter_m);
+  std::vector<double> start_offsets_m;
+  for (int i = 0; i < trials; ++i)
+    start_offsets_m.push_back(i == 0 ? 0.0 : start_jitter(start_rng));
+  std::vector<TerrainRun> runs;
+  std::vector<sim::WalkJob> jobs;
+  for (const config::ConfigCase& c : cases) {
+    for (int i = 0; i < trials; ++i) {
+      config::WalkConfig walk_config = base_config;
+      config::ApplyCase(c, cases_path.string(), walk_config);
+      walk_config.sim.seed = base_config.sim.seed + static_cast<std::uint64_t>(i);
+      walk_config.world.terrain.start_x_m += start_offsets_m[static_cast<std::size_t>(i)];
+      if (options.quick) {
+        config::ApplyOverride(walk_config, "sim.duration_s=12", "experiment terrain --quick");
+      }
+      config::ValidateWalkConfig(walk_config, "experiment terrain, case " + c.name);
+      jobs.push_back({walk_config, walk_config});
+      runs.push_back({&c, i, walk_config.sim.seed, walk_config.world.terrain.start_x_m});
+    }
+  }
+  if (!options.quiet) {
+    std::cerr << "lipwalk: experiment terrain: " << cases.size() << " cases x " << trials
+              << " seeds = " << jobs.size() << " walks on " << threads << " thread(s)"
+              << (options.quick ? " (--quick)" : "") << "\n";
+  }
+  const std::vector<sim::WalkOutcome> outcomes = sim::RunWalks(jobs, threads, !options.quiet);
+
+  nlohmann::json manifest;
+  manifest["experiment"] = experiment.name;
+  manifest["description"] = experiment.description;
+  manifest["configs"] = {"configs/experiments/terrain.yaml",
+                         "configs/experiments/terrain-cases.yaml"};
+  manifest["overrides"] = options.overrides;
+  manifest["quick"] = options.quick;
+  manifest["seed"] = base_config.sim.seed;
+  manifest["trials_per_case"] = trials;
+  manifest["threads"] = threads;
+  manifest["cases"] = nlohmann::json::array();
+  for (const config::ConfigCase& c : cases) {
+    manifest["cases"].push_back({{"name", c.name}, {"group", c.group}, {"label", c.label}});
+  }
+  manifest["runs"] = nlohmann::json::array();
+  for (std::size_t k = 0; k < runs.size(); ++k) {
+    const sim::WalkSummary& s = outcomes[k].summary;
+    const sim::SegmentResult& segment = s.segments.back();
+    manifest["runs"].push_back(
+        {{"case", runs[k].spec->name},
+         {"trial", runs[k].trial},
+         {"seed", runs[k].seed},
+         {"terrain_start_x_m", runs[k].start_x_m},
+         {"duration_s", jobs[k].scenario.sim.duration_s},
+         {"fell", s.fell},
+         {"fall_time_s", s.fell ? nlohmann::json(s.fall_time_s) : nlohmann::json()},
+         {"end_xy_m", {s.end_xy_m.x(), s.end_xy_m.y()}},
+         {"cmd_vx_mps", segment.cmd_vx_mps},
+         {"mean_vx_mps", segment.complete ? nlohmann::json(segment.mean_vx_mps) : nlohmann::json()},
+         {"mean_vy_mps", segment.complete ? nlohmann::json(segment.mean_vy_mps) : nlohmann::json()},
+         {"steps", s.steps},
+         {"early_touchdowns", s.counters.early_touchdowns},
+         {"safety", SafetyJson(s)}});
+  }
+  return WriteManifestAndResults(manifest, out_dir, options.quiet);
+}
+
 // --- `lipwalk experiment envelope` ---------------------------------------------------------
 
 struct EnvelopeDirection {
@@ -426,8 +529,9 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   const Experiment& experiment = FindExperiment(options.name);
   if (experiment.name == "robustness") return RunRobustness(experiment, options);
   if (experiment.name == "envelope") return RunEnvelope(experiment, options);
+  if (experiment.name == "terrain") return RunTerrain(experiment, options);
   if (options.quick) {
-    throw InputError("experiment: --quick is only for 'robustness' and 'envelope'");
+    throw InputError("experiment: --quick is only for 'robustness', 'envelope' and 'terrain'");
   }
   const fs::path config_path = DataDir() / "configs" / "experiments" / (experiment.name + ".yaml");
   if (!fs::is_regular_file(config_path)) {
@@ -514,12 +618,16 @@ void RegisterExperimentCommand(CLI::App& app) {
                       "override one configuration key in every run (repeatable)");
   command->add_flag("--quiet", options->quiet, "no progress lines");
   command->add_flag("--quick", options->quick,
-                    "robustness and envelope only: a short version (robustness: 1 trial at 5 and "
-                    "30 N*s, 12 s cases; envelope: the first level of each direction, held 4 s)");
+                    "robustness, envelope and terrain only: a short version (robustness: 1 trial "
+                    "at 5 and 30 N*s, 12 s cases; envelope: the first level of each direction, "
+                    "held 4 s; terrain: 1 seed per case, 12 s)");
+  command->add_option("--trials", options->trials, "terrain: seeds per case (default 20)")
+      ->check(CLI::Range(1, 1000));
   command
       ->add_option(
           "--threads", options->threads,
-          "robustness and envelope: walks in parallel, 1 or 2 (default 2; the results do not "
+          "robustness, envelope and terrain: walks in parallel, 1 or 2 (default 2; the results "
+          "do not "
           "depend on it)")
       ->check(CLI::Range(1, 2));
   command->callback([options]() {

@@ -1,8 +1,9 @@
 #pragma once
 // Stage 2 of the controller: the gait's clock. Standing for gait.stand_s, then stepping from the
 // middle of a left stance (the CoM between the feet is the P2 orbit's mid-step turning point);
-// the stance switches on the swing foot's contact after touchdown_min_phase x T, or without one
-// at late_touchdown_phase x T (counted). A requested stop ends after three more steps at a zero
+// the stance switches on the swing foot's contact after touchdown_min_phase x T (on a contact
+// above the planned landing after ground.early_touchdown_min_phase x T), or without one at
+// late_touchdown_phase x T (both counted). A requested stop ends after three more steps at a zero
 // applied command. Damping is the fail-safe and is never left.
 
 #include "control/walking_settings.h"
@@ -14,12 +15,15 @@ enum class GaitMode { kStanding, kStepping, kDamping };
 
 class GaitPhase {
  public:
-  explicit GaitPhase(const GaitSettings& gait) : gait_(gait) {}
+  explicit GaitPhase(const GaitSettings& gait, const GroundSettings& ground = {})
+      : gait_(gait), early_touchdown_min_phase_(ground.early_touchdown_min_phase) {}
 
   // Standing -> stepping once gait.stand_s has passed since the start; true on that tick.
   bool MaybeStartStepping(double time_since_start_s);
   // While stepping: the step clock advances `dt_s`; true when the step ends on this tick.
-  bool AdvanceStep(bool swing_foot_contact, double dt_s);
+  // `early_contact`: the contact is above the planned landing (higher ground), which ends the
+  // step from ground.early_touchdown_min_phase on.
+  bool AdvanceStep(bool swing_foot_contact, bool early_contact, double dt_s);
   // The swing foot becomes the stance foot and the step clock restarts.
   void SwitchStance();
   void EnterDamping() { mode_ = GaitMode::kDamping; }
@@ -44,6 +48,7 @@ class GaitPhase {
   double TimeToTouchdown_s() const;
   int steps() const { return steps_; }
   int late_touchdowns() const { return late_touchdowns_; }
+  int early_touchdowns() const { return early_touchdowns_; }
 
  private:
   GaitSettings gait_;
@@ -53,7 +58,9 @@ class GaitPhase {
   double step_start_offset_s_ = 0.0;
   double time_since_touchdown_s_ = 0.0;
   int steps_ = 0;
+  double early_touchdown_min_phase_;
   int late_touchdowns_ = 0;
+  int early_touchdowns_ = 0;
   bool stop_requested_ = false;
   int steps_since_stop_ = 0;
   bool stopped_ = false;

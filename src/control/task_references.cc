@@ -1,6 +1,7 @@
 #include "control/task_references.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
 namespace lipwalk::control {
 namespace {
@@ -12,7 +13,15 @@ Eigen::Quaterniond HeadingOrientation(double heading_rad) {
 
 }  // namespace
 
-TaskReferences::TaskReferences(const GaitSettings& gait) : gait_(gait) {
+// The sole's orientation on a plane of gradient `slope`: level heading, then tilted so that its
+// normal is the plane's (the least rotation).
+Eigen::Quaterniond OnPlane(const Eigen::Quaterniond& level, const Eigen::Vector2d& slope) {
+  const Eigen::Vector3d normal = Eigen::Vector3d(-slope.x(), -slope.y(), 1.0).normalized();
+  return Eigen::Quaterniond::FromTwoVectors(Eigen::Vector3d::UnitZ(), normal) * level;
+}
+
+TaskReferences::TaskReferences(const GaitSettings& gait, const GroundSettings& ground)
+    : gait_(gait), ground_(ground) {
   swing_.clearance_m = gait.swing_clearance_m;
   swing_.landing_z_m = -gait.landing_depth_m;
   swing_.duration_s = gait.step_time_s;
@@ -21,12 +30,18 @@ TaskReferences::TaskReferences(const GaitSettings& gait) : gait_(gait) {
 void TaskReferences::StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s) {
   swing_.liftoff_W = liftoff_W;
   swing_.duration_s = duration_s;
+  swing_.clearance_m = liftoff_W.z() + gait_.swing_clearance_m;
 }
 
 void TaskReferences::SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,
-                                const Eigen::Vector2d& u_H) {
+                                const Eigen::Vector2d& u_H, const Eigen::Vector2d& ground_slope_W) {
   swing_.target_xy_W = stance_foot_W.head<2>() + R_WH * u_H;
-  swing_.landing_z_m = stance_foot_W.z() - gait_.landing_depth_m;
+  const double ground_z_m =
+      stance_foot_W.z() + ground_slope_W.dot(swing_.target_xy_W - stance_foot_W.head<2>());
+  swing_.landing_z_m = ground_z_m - gait_.landing_depth_m;
+  // The apex clears the higher of lift-off and landing (clearance_m is a height in W).
+  swing_.clearance_m = std::max(swing_.liftoff_W.z(), ground_z_m) + gait_.swing_clearance_m;
+  ground_slope_W_ = ground_slope_W;
   swing_target_W_ =
       Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);
 }
@@ -48,11 +63,12 @@ void TaskReferences::FillStepping(const Stepping& state, double heading_rad, dou
   targets->double_support = false;
   targets->stance = state.stance;
   targets->com_position_W = state.com_W;
-  targets->com_position_W.z() = state.stance_foot_W.z() + gait_.com_height_m;
+  // z0 above the ground under the CoM: on a plane the LIP's horizontal dynamics stay those of z0.
+  targets->com_position_W.z() = state.ground_height_m + gait_.com_height_m;
   // The LIP velocities are those of the heading frame; with the weak horizontal CoM task this
-  // only asks the body to keep moving as the pendulum does.
-  targets->com_velocity_W =
-      Eigen::Vector3d(state.com_velocity_H.x(), state.com_velocity_H.y(), 0.0);
+  // only asks the body to keep moving as the pendulum does. Vertically: along the plane.
+  targets->com_velocity_W = Eigen::Vector3d(state.com_velocity_H.x(), state.com_velocity_H.y(),
+                                            state.ground_slope_W.dot(state.com_velocity_W));
   trajectory::SwingSample sample = swing_.Evaluate(state.swing_time_s);
   const double finish = gait_.swing_horizontal_finish_phase;
   if (finish < 1.0) {
@@ -63,10 +79,17 @@ void TaskReferences::FillStepping(const Stepping& state, double heading_rad, dou
     sample.velocity_W.head<2>() = fast.velocity_W.head<2>();
     sample.acceleration_W.head<2>() = fast.acceleration_W.head<2>();
   }
+  // No contact by the planned touchdown: the ground is lower than planned, keep descending.
+  const double late_s = state.swing_time_s - swing_.duration_s;
+  if (late_s > 0.0 && ground_.late_descent_mps > 0.0) {
+    sample.position_W.z() -= ground_.late_descent_mps * late_s;
+    sample.velocity_W.z() = -ground_.late_descent_mps;
+  }
   targets->swing_position_W = sample.position_W;
   swing_reference_W_ = sample.position_W;
   targets->swing_velocity_W = sample.velocity_W;
-  targets->swing_orientation_W = HeadingOrientation(state.touchdown_heading_rad);
+  targets->swing_orientation_W =
+      OnPlane(HeadingOrientation(state.touchdown_heading_rad), ground_slope_W_);
 }
 
 }  // namespace lipwalk::control

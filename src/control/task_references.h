@@ -4,7 +4,10 @@
 // placement, not the IK, steers it) at height z0 over the stance foot; the torso is upright along
 // the commanded heading; the swing foot follows a Bezier curve from lift-off to the landing point,
 // its horizontal motion done early (gait.swing_horizontal_finish_phase) so that it arrives over
-// the target before it can touch, landing along the heading it will have at touchdown.
+// the target before it can touch, landing along the heading it will have at touchdown. On uneven
+// ground (the ground plane of GroundEstimator): the CoM is z0 above the ground under it, the
+// landing point and the sole's tilt on the plane, the apex clearance above the higher end, and
+// a foot that has not touched by the planned touchdown keeps descending (ground.late_descent_mps).
 
 #include <Eigen/Core>
 
@@ -16,13 +19,15 @@ namespace lipwalk::control {
 
 class TaskReferences {
  public:
-  explicit TaskReferences(const GaitSettings& gait);
+  explicit TaskReferences(const GaitSettings& gait, const GroundSettings& ground = {});
 
   // A new swing starts at `liftoff_W` and lasts `duration_s`.
   void StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s);
-  // The landing point: `u_H` from the stance foot in the planning heading frame R_WH.
+  // The landing point: `u_H` from the stance foot in the planning heading frame R_WH, on the
+  // ground plane through the stance foot with gradient `ground_slope_W` (dz/dx, dz/dy).
   void SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,
-                  const Eigen::Vector2d& u_H);
+                  const Eigen::Vector2d& u_H,
+                  const Eigen::Vector2d& ground_slope_W = Eigen::Vector2d::Zero());
 
   struct Standing {
     Eigen::Vector3d com_W;  // held where it was at the start
@@ -34,6 +39,9 @@ class TaskReferences {
     Eigen::Vector2d com_velocity_H;  // LIP velocities (sagittal, frontal)
     double swing_time_s;
     double touchdown_heading_rad;
+    double ground_height_m;          // the ground the CoM height is referenced to, under the CoM
+    Eigen::Vector2d ground_slope_W;  // dz/dx, dz/dy
+    Eigen::Vector2d com_velocity_W;  // measured, horizontal: the CoM moves along the plane
   };
   void FillStanding(const Standing& state, double heading_rad, double yaw_rate_radps,
                     ik::IkTargets* targets) const;
@@ -45,7 +53,9 @@ class TaskReferences {
 
  private:
   GaitSettings gait_;
+  GroundSettings ground_;
   trajectory::SwingTrajectory swing_;
+  Eigen::Vector2d ground_slope_W_ = Eigen::Vector2d::Zero();  // of the last SetLanding
   Eigen::Vector3d swing_target_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d swing_reference_W_ = Eigen::Vector3d::Zero();
 };

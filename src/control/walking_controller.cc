@@ -36,10 +36,11 @@ WalkingController::WalkingController(const robot::RobotModel& model,
       kinematics_(model),
       estimator_(model, settings.estimator, settings.estimation, truth),
       command_(settings.envelope),
-      gait_(settings.gait),
+      gait_(settings.gait, settings.ground),
+      ground_(settings.ground),
       lip_(model, settings.gait, settings.footstep.velocity_source),
       footsteps_(settings, rng),
-      references_(settings.gait),
+      references_(settings.gait, settings.ground),
       ik_(model, IkSettingsFor(settings)),
       output_(model, settings.pd, settings.control_period_s),
       gravity_(model),
@@ -112,6 +113,9 @@ const TorqueCommand& WalkingController::HandleInvalidMeasurement(const Measureme
 void WalkingController::Start() {
   // Standing: hold the CoM where it starts (aiming at the feet's midpoint rolls the feet).
   stand_com_W_ = kinematics_.com_position_W();
+  const Eigen::Vector3d left_W = kinematics_.site_pose(model_->sole_site(Side::kLeft)).position_W;
+  const Eigen::Vector3d right_W = kinematics_.site_pose(model_->sole_site(Side::kRight)).position_W;
+  ground_.Reset(left_W, right_W, left_W);  // stepping starts on the left stance
   qpos_reference_ = qpos_;
   output_.Reset(measured_q_);
 }
@@ -125,8 +129,20 @@ void WalkingController::EndStep() {
   // The LIP state of the last tick is the measured pre-impact state of the step that ends.
   footsteps_.OnTouchdown(lip_.states(), gait_.stance());
   gait_.SwitchStance();
+  // The new stance sole, where it really is: the ground's reference (a foothold once settled).
+  foothold_pending_ = true;
+  ground_.OnTouchdown(kinematics_.site_pose(model_->sole_site(gait_.stance())).position_W,
+                      kinematics_.com_position_W().head<2>());
   StartSwing();
   output_.ResyncAnkle(gait_.swing(), measured_q_);
+}
+
+bool WalkingController::SwingContactIsEarly() const {
+  // Contact above the planned landing: the ground is higher there (a step, a bump, uphill).
+  if (!foot_contact_[static_cast<int>(gait_.swing())]) return false;
+  const double sole_z_m = kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W.z();
+  return sole_z_m > references_.swing_target_W().z() + settings_.gait.landing_depth_m +
+                        settings_.ground.early_contact_height_m;
 }
 
 void WalkingController::PlanStep() {
@@ -137,7 +153,8 @@ void WalkingController::PlanStep() {
       lip_.Update(kinematics_, gait_.stance(), planning_heading_rad, gait_.time_in_step_s());
   footsteps_.Plan(lip, gait_.stance(), command_.applied(), gait_.phase());
   const FootstepPlan& plan = footsteps_.plan();
-  references_.SetLanding(lip.stance_foot_W, lip.R_WH, Eigen::Vector2d(plan.u_x_m, plan.u_y_m));
+  references_.SetLanding(lip.stance_foot_W, lip.R_WH, Eigen::Vector2d(plan.u_x_m, plan.u_y_m),
+                         ground_.slope());
 }
 
 void WalkingController::FillIkTargets(ik::IkTargets* targets) {
@@ -148,10 +165,16 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
     return;
   }
   const LipPlaneStates& lip = lip_.states();
-  TaskReferences::Stepping state{
-      gait_.stance(),       kinematics_.com_position_W(),
-      lip.stance_foot_W,    Eigen::Vector2d(lip.x.y(), lip.y.y()),
-      gait_.swing_time_s(), command_.HeadingAhead_rad(gait_.TimeToTouchdown_s())};
+  const Eigen::Vector3d& com_W = kinematics_.com_position_W();
+  TaskReferences::Stepping state{gait_.stance(),
+                                 com_W,
+                                 lip.stance_foot_W,
+                                 Eigen::Vector2d(lip.x.y(), lip.y.y()),
+                                 gait_.swing_time_s(),
+                                 command_.HeadingAhead_rad(gait_.TimeToTouchdown_s()),
+                                 ground_.ReferenceHeightAt(com_W.head<2>()),
+                                 ground_.slope(),
+                                 kinematics_.com_velocity_W().head<2>()};
   references_.FillStepping(state, heading, yaw_rate, targets);
   telemetry_.swing_foot_W = kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W;
 }
@@ -180,7 +203,16 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
 
   if (gait_.MaybeStartStepping(time_s)) StartSwing();
   if (gait_.stepping()) {
-    if (gait_.AdvanceStep(foot_contact_[static_cast<int>(gait_.swing())], dt_s)) EndStep();
+    ground_.Update(dt_s);
+    if (gait_.AdvanceStep(foot_contact_[static_cast<int>(gait_.swing())], SwingContactIsEarly(),
+                          dt_s)) {
+      EndStep();
+    }
+    if (foothold_pending_ && gait_.time_since_touchdown_s() >= settings_.ground.foothold_delay_s) {
+      foothold_pending_ = false;
+      ground_.OnSettled(kinematics_.site_pose(model_->sole_site(gait_.stance())).position_W,
+                        kinematics_.com_position_W().head<2>());
+    }
     // A clean stop keeps stepping in place, the stable state of an underactuated walker
     // (standing on the ankles after walking oscillated and fell).
     gait_.UpdateStopped(command_.applied().vx_mps, command_.applied().vy_mps);
@@ -259,6 +291,9 @@ void WalkingController::PublishTelemetry() {
   t.x_pre = lip.x_pre;
   t.y_pre = lip.y_pre;
   t.stance_foot_W = lip.stance_foot_W;
+  t.ground_slope_W = ground_.slope();
+  t.ground_height_offset_m = ground_.height_offset_m();
+  t.early_touchdowns = gait_.early_touchdowns();
   const FootstepPlan& plan = footsteps_.plan();
   t.x_star = plan.x_star;
   t.y_star = plan.y_star;

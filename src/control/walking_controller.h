@@ -19,6 +19,7 @@
 #include "control/footstep_planner.h"
 #include "control/gait_phase.h"
 #include "control/gravity_compensation.h"
+#include "control/ground_estimator.h"
 #include "control/joint_output.h"
 #include "control/lip_state.h"
 #include "control/robot_io.h"
@@ -59,6 +60,9 @@ struct ControllerTelemetry {
   Eigen::Vector2d last_error_x = Eigen::Vector2d::Zero();
   Eigen::Vector2d last_error_y = Eigen::Vector2d::Zero();
   Eigen::Vector3d stance_foot_W = Eigen::Vector3d::Zero();
+  Eigen::Vector2d ground_slope_W = Eigen::Vector2d::Zero();  // the fitted ground's dz/dx, dz/dy
+  double ground_height_offset_m = 0.0;  // the CoM height reference's jump still to take in
+  int early_touchdowns = 0;             // steps ended on contact above the planned landing
   Eigen::Vector3d swing_target_W = Eigen::Vector3d::Zero();     // landing point
   Eigen::Vector3d swing_reference_W = Eigen::Vector3d::Zero();  // trajectory sample now
   Eigen::Vector3d swing_foot_W = Eigen::Vector3d::Zero();       // measured
@@ -107,6 +111,7 @@ class WalkingController {
   void StartSwing();
   void EndStep();
   void PlanStep();
+  bool SwingContactIsEarly() const;
   void FillIkTargets(ik::IkTargets* targets);
   void ComputeFeedforward(const Eigen::VectorXd& qvel_desired, double dt_s);
   void PublishTelemetry();
@@ -117,6 +122,7 @@ class WalkingController {
   estimation::StateEstimator estimator_;
   CommandShaper command_;
   GaitPhase gait_;
+  GroundEstimator ground_;
   LipStateEstimator lip_;
   FootstepPlanner footsteps_;
   TaskReferences references_;
@@ -138,6 +144,7 @@ class WalkingController {
   JointVector measured_q_ = JointVector::Zero();
   JointVector measured_qdot_ = JointVector::Zero();
   bool foot_contact_[2] = {true, true};
+  bool foothold_pending_ = false;  // the new stance sole becomes a foothold once settled
 
   bool started_ = false;
   double start_time_s_ = 0.0;

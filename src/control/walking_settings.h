@@ -63,6 +63,49 @@ struct GaitSettings {
   }
 };
 
+// Blind walking on uneven ground (no map): the ground plane is fitted to the last footholds,
+// the CoM and the swing foot's landing are referenced to it, contact is taken where it is made.
+struct GroundSettings {
+  bool adapt = true;  // false: level ground at the stance foot's height (the flat-floor walker)
+  int footholds = 4;  // fitted: 4 span a step back and forth on each side
+  // A slope is estimated only along directions the footholds span by at least this (RMS): in
+  // place, the fore-aft slope is unobservable and taken as level.
+  double min_spread_m = 0.04;
+  double max_slope_deg = 30.0;
+  // A step up or down moves the CoM height reference over this time constant, not at once.
+  double height_filter_s = 0.1;
+  // The sole is taken as a foothold this long after touchdown, once it is flat on the ground.
+  double foothold_delay_s = 0.04;
+  // Contact this far above the planned landing ends the step from early_touchdown_min_phase on
+  // (on flat ground the sole's centre is up to 2.4 cm up at first contact: the foot lands on an
+  // edge).
+  double early_contact_height_m = 0.035;
+  double early_touchdown_min_phase = 0.5;
+  // After the planned touchdown without contact the swing foot keeps descending at this speed.
+  double late_descent_mps = 0.5;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = GroundSettings;
+    f.Flag("adapt", &S::adapt, "fit the ground to the footholds (false: level at the stance foot)");
+    f.Int("footholds", &S::footholds, 2, kMaxFootholds, "footholds the ground plane is fitted to");
+    f.Number("min_spread_m", &S::min_spread_m, Closed(0.005, 0.5),
+             "slope estimated along directions the footholds span this much (RMS)");
+    f.Number("max_slope_deg", &S::max_slope_deg, Closed(0.0, 45.0), "estimated slope bound");
+    f.Number("height_filter_s", &S::height_filter_s, Closed(0.0, 2.0),
+             "time constant of the CoM height after a step up or down");
+    f.Number("foothold_delay_s", &S::foothold_delay_s, Closed(0.0, 0.2),
+             "a foothold is the sole this long after touchdown");
+    f.Number("early_contact_height_m", &S::early_contact_height_m, Closed(0.0, 0.2),
+             "contact this far above the planned landing is an early touchdown");
+    f.Number("early_touchdown_min_phase", &S::early_touchdown_min_phase, Closed(0.3, 1.0),
+             "earliest switch on an early touchdown, x T");
+    f.Number("late_descent_mps", &S::late_descent_mps, Closed(0.0, 2.0),
+             "swing foot descent after the planned touchdown without contact");
+  }
+  static constexpr int kMaxFootholds = 8;
+};
+
 // Commands outside the envelope (or not finite: taken as 0) are clamped, counted and warned
 // about; changes are rate limited. Defaults: the largest commands `lipwalk experiment envelope`
 // walked 20 s, each ramped to at these rate limits.
@@ -253,6 +296,7 @@ struct WalkingSettings {
   adaptation::RegulatorConfig regulator = WalkingRegulatorDefaults();
   ik::IkSettings ik;
   PdSettings pd;
+  GroundSettings ground;
   // truth until the onboard estimate passes every acceptance run (docs/estimation.md).
   estimation::EstimatorKind estimator = estimation::EstimatorKind::kTruth;
   estimation::EstimatorSettings estimation;
@@ -268,6 +312,7 @@ struct WalkingSettings {
     f.Section("regulator", &S::regulator, "neural regulator of the footstep");
     f.Section("ik", &S::ik, "QP inverse kinematics: task weights and gains (1/s)");
     f.Section("pd", &S::pd, "joint reference and PD: kp [0, 5000] Nm/rad, kd [0, 500] Nm s/rad");
+    f.Section("ground", &S::ground, "blind walking on uneven ground: the fitted ground plane");
     f.Choice("estimator", &S::estimator, estimation::EstimatorKindNames(),
              "what the controller walks on: truth (simulator), onboard, robot (its own estimate)");
     f.Section("estimation", &S::estimation, "the onboard state estimator");

@@ -121,7 +121,7 @@ void FillTerrain(const WalkConfig& config, int terrain_geom, robot::RobotModel* 
     for (int c = 0; c < cols; ++c) {
       const double height = heights.HeightAt(heights.x(m, c), heights.y(m, r));
       // World height z0 + data * elevation. The field spans heights far beyond the terrains'
-      // ranges (scene_terrain.xml: [-1.5, 1.5] m), so downhill and a step down are represented;
+      // ranges (scene_terrain.xml: [-3, 3] m), so downhill and a step down are represented;
       // beyond that range the ground would stay level.
       const double normalized = std::clamp((height - z0) / elevation, 0.0, 1.0);
       data[r * cols + c] = static_cast<float>(normalized);

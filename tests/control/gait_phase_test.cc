@@ -38,11 +38,11 @@ TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
   // A contact before touchdown_min_phase does not end the step.
   int ticks = 0;
   while (phase.phase() + kPeriod_s / gait.step_time_s < gait.touchdown_min_phase - 1e-9) {
-    ASSERT_FALSE(phase.AdvanceStep(true, kPeriod_s)) << phase.phase();
+    ASSERT_FALSE(phase.AdvanceStep(true, false, kPeriod_s)) << phase.phase();
     ++ticks;
   }
   bool ended = false;
-  for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true, kPeriod_s);
+  for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true, false, kPeriod_s);
   EXPECT_TRUE(ended);
   EXPECT_GE(phase.phase(), gait.touchdown_min_phase);
   EXPECT_EQ(phase.late_touchdowns(), 0);
@@ -59,7 +59,7 @@ TEST(GaitPhaseTest, WithoutContactTheStepEndsLateAndIsCounted) {
   GaitPhase phase = SteppingGait(gait);
   phase.SwitchStance();
   int ticks = 0;
-  while (!phase.AdvanceStep(false, kPeriod_s)) ++ticks;
+  while (!phase.AdvanceStep(false, false, kPeriod_s)) ++ticks;
   EXPECT_NEAR(phase.phase(), gait.late_touchdown_phase, kPeriod_s / gait.step_time_s + 1e-9);
   EXPECT_EQ(phase.late_touchdowns(), 1);
 }
@@ -84,6 +84,29 @@ TEST(GaitPhaseTest, DampingIsNeverLeft) {
   phase.EnterDamping();
   EXPECT_FALSE(phase.MaybeStartStepping(100.0));
   EXPECT_EQ(phase.mode(), GaitMode::kDamping);
+}
+
+TEST(GaitPhaseTest, AnEarlyContactEndsTheStepFromItsOwnWindowOn) {
+  const GaitSettings gait;
+  GroundSettings ground;
+  ground.early_touchdown_min_phase = 0.6;
+  GaitPhase phase(gait, ground);
+  ASSERT_TRUE(phase.MaybeStartStepping(gait.stand_s));
+  // Finish the first (half) step on time, then a full step with contact above the plan.
+  while (!phase.AdvanceStep(true, false, kPeriod_s)) {
+  }
+  phase.SwitchStance();
+  EXPECT_EQ(phase.early_touchdowns(), 0);
+  while (phase.phase() + kPeriod_s / gait.step_time_s < ground.early_touchdown_min_phase - 1e-9) {
+    ASSERT_FALSE(phase.AdvanceStep(true, true, kPeriod_s)) << phase.phase();
+  }
+  bool ended = false;
+  for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true, true, kPeriod_s);
+  EXPECT_TRUE(ended);
+  EXPECT_GE(phase.phase(), ground.early_touchdown_min_phase);
+  EXPECT_LT(phase.phase(), gait.touchdown_min_phase);
+  EXPECT_EQ(phase.early_touchdowns(), 1);
+  EXPECT_EQ(phase.late_touchdowns(), 0);
 }
 
 }  // namespace

@@ -19,6 +19,9 @@ TaskReferences::Stepping StateAt(double swing_time_s) {
   state.com_velocity_H = Eigen::Vector2d(0.2, -0.1);
   state.swing_time_s = swing_time_s;
   state.touchdown_heading_rad = 0.3;
+  state.ground_height_m = state.stance_foot_W.z();
+  state.ground_slope_W = Eigen::Vector2d::Zero();
+  state.com_velocity_W = Eigen::Vector2d(0.2, -0.1);
   return state;
 }
 
@@ -74,7 +77,7 @@ TEST(TaskReferencesTest, CoMTorsoAndLandingOrientationFollowTheirReferences) {
   references.FillStepping(state, 0.2, 0.4, &targets);
   EXPECT_FALSE(targets.double_support);
   EXPECT_EQ(targets.stance, robot::Side::kLeft);
-  EXPECT_DOUBLE_EQ(targets.com_position_W.z(), state.stance_foot_W.z() + gait.com_height_m);
+  EXPECT_DOUBLE_EQ(targets.com_position_W.z(), state.ground_height_m + gait.com_height_m);
   EXPECT_EQ(targets.com_position_W.head<2>(), state.com_W.head<2>());
   EXPECT_NEAR(targets.torso_orientation_W.angularDistance(
                   Eigen::Quaterniond(Eigen::AngleAxisd(0.2, Eigen::Vector3d::UnitZ()))),
@@ -88,6 +91,77 @@ TEST(TaskReferencesTest, CoMTorsoAndLandingOrientationFollowTheirReferences) {
   EXPECT_TRUE(targets.double_support);
   EXPECT_EQ(targets.com_position_W, Eigen::Vector3d(0.01, 0.0, 0.95));
   EXPECT_EQ(targets.com_velocity_W, Eigen::Vector3d::Zero());
+}
+
+TEST(TaskReferencesTest, TheLandingHeightFollowsTheStanceFootOnTheGroundPlane) {
+  const GaitSettings gait;
+  TaskReferences references(gait);
+  const Eigen::Matrix2d R_WH = Eigen::Rotation2Dd(0.4).toRotationMatrix();
+  const Eigen::Vector2d u_H(0.2, -0.22);
+  for (const Eigen::Vector3d& stance_W :
+       {Eigen::Vector3d(0.0, 0.1, 0.0), Eigen::Vector3d(1.0, 0.1, 0.05),
+        Eigen::Vector3d(2.0, -0.3, -0.4)}) {
+    for (const Eigen::Vector2d& slope :
+         {Eigen::Vector2d(0.0, 0.0), Eigen::Vector2d(0.36, 0.0), Eigen::Vector2d(-0.18, 0.1)}) {
+      references.StartSwing(stance_W + Eigen::Vector3d(-0.1, -0.2, 0.0), gait.step_time_s);
+      references.SetLanding(stance_W, R_WH, u_H, slope);
+      const Eigen::Vector3d& target = references.swing_target_W();
+      const Eigen::Vector2d step_xy = target.head<2>() - stance_W.head<2>();
+      // On the plane through the stance foot, landing_depth_m below it.
+      EXPECT_NEAR(target.z(), stance_W.z() + slope.dot(step_xy) - gait.landing_depth_m, 1e-12);
+      // Landed at T with the sole's normal along the plane's.
+      ik::IkTargets targets;
+      references.FillStepping(StateAt(gait.step_time_s), 0.0, 0.0, &targets);
+      const Eigen::Vector3d normal = Eigen::Vector3d(-slope.x(), -slope.y(), 1.0).normalized();
+      EXPECT_NEAR((targets.swing_orientation_W * Eigen::Vector3d::UnitZ() - normal).norm(), 0.0,
+                  1e-12);
+    }
+  }
+}
+
+TEST(TaskReferencesTest, TheApexClearsTheHigherEndAndALateFootKeepsDescending) {
+  const GaitSettings gait;
+  GroundSettings ground;
+  ground.late_descent_mps = 0.5;
+  TaskReferences references(gait, ground);
+  for (double rise_m : {-0.1, 0.0, 0.08}) {
+    references.StartSwing(Eigen::Vector3d(0.0, -0.2, 0.0), gait.step_time_s);
+    references.SetLanding(Eigen::Vector3d(0.0, 0.0, rise_m), Eigen::Matrix2d::Identity(),
+                          Eigen::Vector2d(0.2, -0.2));
+    double apex = -1.0;
+    ik::IkTargets targets;
+    for (int i = 0; i <= 300; ++i) {
+      references.FillStepping(StateAt(i * gait.step_time_s / 300), 0.0, 0.0, &targets);
+      apex = std::max(apex, targets.swing_position_W.z());
+    }
+    EXPECT_NEAR(apex, std::max(0.0, rise_m) + gait.swing_clearance_m, 1e-12) << rise_m;
+    // Past T without contact: lower every tick, at late_descent_mps.
+    double previous = references.swing_target_W().z();
+    for (int i = 1; i <= 50; ++i) {
+      const double late_s = 0.002 * i;
+      references.FillStepping(StateAt(gait.step_time_s + late_s), 0.0, 0.0, &targets);
+      EXPECT_LT(targets.swing_position_W.z(), previous);
+      EXPECT_NEAR(targets.swing_position_W.z(),
+                  references.swing_target_W().z() - ground.late_descent_mps * late_s, 1e-12);
+      EXPECT_DOUBLE_EQ(targets.swing_velocity_W.z(), -ground.late_descent_mps);
+      previous = targets.swing_position_W.z();
+    }
+  }
+}
+
+TEST(TaskReferencesTest, TheCoMIsZ0AboveTheGroundAndMovesAlongItsPlane) {
+  const GaitSettings gait;
+  TaskReferences references(gait);
+  references.StartSwing(Eigen::Vector3d::Zero(), gait.step_time_s);
+  TaskReferences::Stepping state = StateAt(0.1);
+  for (double ground_m : {-0.3, 0.0, 0.25}) {
+    state.ground_height_m = ground_m;
+    state.ground_slope_W = Eigen::Vector2d(0.3, -0.1);
+    ik::IkTargets targets;
+    references.FillStepping(state, 0.0, 0.0, &targets);
+    EXPECT_DOUBLE_EQ(targets.com_position_W.z(), ground_m + gait.com_height_m);
+    EXPECT_DOUBLE_EQ(targets.com_velocity_W.z(), state.ground_slope_W.dot(state.com_velocity_W));
+  }
 }
 
 }  // namespace

@@ -1,0 +1,9 @@
+# `lipwalk experiment terrain`: blind walking on uneven ground. 30 s at vx 0.3 m/s on the terrain
+# scene (a height field after a flat start area); the cases (terrain-cases.yaml) set the terrain,
+# each walked with seeds sim.seed, sim.seed + 1, ... (--trials; the sensor noise and the bumps).
+sim:
+  duration_s: 30
+  seed: 1
+  model: models/scene_terrain.xml
+command:
+  - {t_s: 0.0, vx_mps: 0.3, vy_mps: 0.0}
