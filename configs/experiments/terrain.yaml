@@ -5,5 +5,8 @@ sim:
   duration_s: 30
   seed: 1
   model: models/scene_terrain.xml
+ground:
+  adapt: true                    # the fitted ground plane (off by default: docs in walking_settings.h)
+  early_contact_height_m: 0.035  # a step up or a bump: contact above the plan ends the step
 command:
   - {t_s: 0.0, vx_mps: 0.3, vy_mps: 0.0}

@@ -63,10 +63,10 @@ void GroundEstimator::Reset(const Eigen::Vector3d& left_sole_W, const Eigen::Vec
 
 void GroundEstimator::MoveStance(const Eigen::Vector3d& stance_W, const Eigen::Vector2d& com_xy_W,
                                  bool refit) {
-  const double before_m = ReferenceHeightAt(com_xy_W);
+  const double before_m = ReferenceHeightAt(stance_W_, com_xy_W);
   if (refit) AddFoothold(stance_W);
   stance_W_ = stance_W;
-  height_offset_m_ = settings_.adapt ? before_m - PlaneHeightAt(com_xy_W) : 0.0;
+  height_offset_m_ = settings_.adapt ? before_m - PlaneHeightAt(stance_W, com_xy_W) : 0.0;
 }
 
 void GroundEstimator::OnTouchdown(const Eigen::Vector3d& stance_W,
@@ -86,8 +86,9 @@ void GroundEstimator::Update(double dt_s) {
   height_offset_m_ *= std::exp(-dt_s / settings_.height_filter_s);
 }
 
-double GroundEstimator::PlaneHeightAt(const Eigen::Vector2d& xy_W) const {
-  return stance_W_.z() + slope_.dot(xy_W - stance_W_.head<2>());
+double GroundEstimator::PlaneHeightAt(const Eigen::Vector3d& stance_W,
+                                      const Eigen::Vector2d& xy_W) const {
+  return stance_W.z() + slope_.dot(xy_W - stance_W.head<2>());
 }
 
 }  // namespace lipwalk::control

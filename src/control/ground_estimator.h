@@ -31,11 +31,11 @@ class GroundEstimator {
 
   // dz/dx, dz/dy of the ground in W (zero with ground.adapt off).
   const Eigen::Vector2d& slope() const { return slope_; }
-  // The ground plane's height at `xy_W`, through the stance sole (as last given).
-  double PlaneHeightAt(const Eigen::Vector2d& xy_W) const;
+  // The ground plane's height at `xy_W`, through the stance sole `stance_W` (as measured now).
+  double PlaneHeightAt(const Eigen::Vector3d& stance_W, const Eigen::Vector2d& xy_W) const;
   // The ground the CoM height is referenced to: the plane plus the decaying jump.
-  double ReferenceHeightAt(const Eigen::Vector2d& xy_W) const {
-    return PlaneHeightAt(xy_W) + height_offset_m_;
+  double ReferenceHeightAt(const Eigen::Vector3d& stance_W, const Eigen::Vector2d& xy_W) const {
+    return PlaneHeightAt(stance_W, xy_W) + height_offset_m_;
   }
   double height_offset_m() const { return height_offset_m_; }
   int foothold_count() const { return count_; }

@@ -19,9 +19,9 @@ using PassiveVector = Eigen::Matrix<double, kPassiveJointCount, 1>;
 
 struct Measurement {
   double time_s = 0.0;  // when the sample was taken (the robot's clock)
-  JointVector joint_position_rad = JointVector::Zero();    // motor encoders, joint side
-  JointVector joint_velocity_radps = JointVector::Zero();  // from the drives (differentiated)
-  JointVector joint_torque_Nm = JointVector::Zero();       // as the drives report it
+  JointVector joint_position_rad = JointVector::Zero();        // motor encoders, joint side
+  JointVector joint_velocity_radps = JointVector::Zero();      // from the drives (differentiated)
+  JointVector joint_torque_Nm = JointVector::Zero();           // as the drives report it
   PassiveVector passive_position_rad = PassiveVector::Zero();  // passive joint encoders
   PassiveVector passive_velocity_radps = PassiveVector::Zero();
   // The IMU (on the torso, axes = the torso's): its own orientation estimate (tilt from gravity,

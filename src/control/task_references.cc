@@ -30,7 +30,6 @@ TaskReferences::TaskReferences(const GaitSettings& gait, const GroundSettings& g
 void TaskReferences::StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s) {
   swing_.liftoff_W = liftoff_W;
   swing_.duration_s = duration_s;
-  swing_.clearance_m = liftoff_W.z() + gait_.swing_clearance_m;
 }
 
 void TaskReferences::SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,
@@ -39,8 +38,11 @@ void TaskReferences::SetLanding(const Eigen::Vector3d& stance_foot_W, const Eige
   const double ground_z_m =
       stance_foot_W.z() + ground_slope_W.dot(swing_.target_xy_W - stance_foot_W.head<2>());
   swing_.landing_z_m = ground_z_m - gait_.landing_depth_m;
-  // The apex clears the higher of lift-off and landing (clearance_m is a height in W).
-  swing_.clearance_m = std::max(swing_.liftoff_W.z(), ground_z_m) + gait_.swing_clearance_m;
+  // The apex clears the higher of the stance foot and the landing (clearance_m is a height in W;
+  // on flat ground exactly the clearance above the floor, as before).
+  swing_.clearance_m = ground_.adapt
+                           ? std::max(stance_foot_W.z(), ground_z_m) + gait_.swing_clearance_m
+                           : gait_.swing_clearance_m;
   ground_slope_W_ = ground_slope_W;
   swing_target_W_ =
       Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);
@@ -81,7 +83,7 @@ void TaskReferences::FillStepping(const Stepping& state, double heading_rad, dou
   }
   // No contact by the planned touchdown: the ground is lower than planned, keep descending.
   const double late_s = state.swing_time_s - swing_.duration_s;
-  if (late_s > 0.0 && ground_.late_descent_mps > 0.0) {
+  if (ground_.adapt && late_s > 0.0 && ground_.late_descent_mps > 0.0) {
     sample.position_W.z() -= ground_.late_descent_mps * late_s;
     sample.velocity_W.z() = -ground_.late_descent_mps;
   }

@@ -139,6 +139,7 @@ void WalkingController::EndStep() {
 
 bool WalkingController::SwingContactIsEarly() const {
   // Contact above the planned landing: the ground is higher there (a step, a bump, uphill).
+  if (!(settings_.ground.early_contact_height_m > 0.0)) return false;
   if (!foot_contact_[static_cast<int>(gait_.swing())]) return false;
   const double sole_z_m = kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W.z();
   return sole_z_m > references_.swing_target_W().z() + settings_.gait.landing_depth_m +
@@ -172,7 +173,7 @@ void WalkingController::FillIkTargets(ik::IkTargets* targets) {
                                  Eigen::Vector2d(lip.x.y(), lip.y.y()),
                                  gait_.swing_time_s(),
                                  command_.HeadingAhead_rad(gait_.TimeToTouchdown_s()),
-                                 ground_.ReferenceHeightAt(com_W.head<2>()),
+                                 ground_.ReferenceHeightAt(lip.stance_foot_W, com_W.head<2>()),
                                  ground_.slope(),
                                  kinematics_.com_velocity_W().head<2>()};
   references_.FillStepping(state, heading, yaw_rate, targets);

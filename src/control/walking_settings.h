@@ -66,7 +66,10 @@ struct GaitSettings {
 // Blind walking on uneven ground (no map): the ground plane is fitted to the last footholds,
 // the CoM and the swing foot's landing are referenced to it, contact is taken where it is made.
 struct GroundSettings {
-  bool adapt = true;  // false: level ground at the stance foot's height (the flat-floor walker)
+  // Off by default: on flat ground the sole's centre is up to 1-3 cm above the floor after
+  // touchdown (the foot rests on an edge), and footholds that noisy tilted the fitted plane by
+  // 2-5 % and made the shortened world-mismatch walk fall. false: the flat-floor walker exactly.
+  bool adapt = false;
   int footholds = 4;  // fitted: 4 span a step back and forth on each side
   // A slope is estimated only along directions the footholds span by at least this (RMS): in
   // place, the fore-aft slope is unobservable and taken as level.
@@ -78,11 +81,12 @@ struct GroundSettings {
   double foothold_delay_s = 0.04;
   // Contact this far above the planned landing ends the step from early_touchdown_min_phase on
   // (on flat ground the sole's centre is up to 2.4 cm up at first contact: the foot lands on an
-  // edge).
-  double early_contact_height_m = 0.035;
+  // edge; 3.5 cm is what the terrain experiment uses). 0: off, the default: the onboard
+  // estimator's leg-load contact fires during the swing and ended steps at 0.5 T (fell in 2 s).
+  double early_contact_height_m = 0.0;
   double early_touchdown_min_phase = 0.5;
   // After the planned touchdown without contact the swing foot keeps descending at this speed.
-  double late_descent_mps = 0.5;
+  double late_descent_mps = 0.5;  // with adapt only
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -97,7 +101,7 @@ struct GroundSettings {
     f.Number("foothold_delay_s", &S::foothold_delay_s, Closed(0.0, 0.2),
              "a foothold is the sole this long after touchdown");
     f.Number("early_contact_height_m", &S::early_contact_height_m, Closed(0.0, 0.2),
-             "contact this far above the planned landing is an early touchdown");
+             "contact this far above the planned landing is an early touchdown (0: off)");
     f.Number("early_touchdown_min_phase", &S::early_touchdown_min_phase, Closed(0.3, 1.0),
              "earliest switch on an early touchdown, x T");
     f.Number("late_descent_mps", &S::late_descent_mps, Closed(0.0, 2.0),

@@ -72,20 +72,22 @@ void TakeStep(Walk* walk, const Height& height, double step_m, double* jump_m) {
   const double y = walk->step % 2 == 0 ? -0.11 : 0.11;
   const double x = step_m * (walk->step + 1);
   const Eigen::Vector2d com_xy(x - 0.5 * step_m, 0.0);
-  const double before = walk->ground.ReferenceHeightAt(com_xy);
+  const Eigen::Vector3d old_stance_W = walk->stance_W;
+  const double before = walk->ground.ReferenceHeightAt(old_stance_W, com_xy);
   walk->stance_W = Eigen::Vector3d(x, y, height(x, y));
   walk->ground.OnTouchdown(walk->stance_W, com_xy);
-  const double touched = walk->ground.ReferenceHeightAt(com_xy);
+  const double touched = walk->ground.ReferenceHeightAt(walk->stance_W, com_xy);
   walk->ground.OnSettled(walk->stance_W, com_xy);
   *jump_m = std::max(std::abs(touched - before),
-                     std::abs(walk->ground.ReferenceHeightAt(com_xy) - before));
+                     std::abs(walk->ground.ReferenceHeightAt(walk->stance_W, com_xy) - before));
   ++walk->step;
 }
 
 TEST(GroundEstimatorTest, OnAPlaneTheEstimateIsThePlaneAndTheReferenceDoesNotLag) {
   const Eigen::Vector2d slope(std::tan(15.0 * M_PI / 180.0), 0.05);
   auto height = [&slope](double x, double y) { return slope.dot(Eigen::Vector2d(x, y)); };
-  const GroundSettings settings;
+  GroundSettings settings;
+  settings.adapt = true;
   const Eigen::Vector3d left(0.0, 0.11, height(0.0, 0.11));
   const Eigen::Vector3d right(0.0, -0.11, height(0.0, -0.11));
   Walk walk{GroundEstimator(settings), left};
@@ -106,11 +108,12 @@ TEST(GroundEstimatorTest, OnAPlaneTheEstimateIsThePlaneAndTheReferenceDoesNotLag
     EXPECT_NEAR(walk.ground.height_offset_m(), before_m, 1e-12);
   }
   const Eigen::Vector2d xy(walk.stance_W.x() + 0.05, 0.02);
-  EXPECT_NEAR(walk.ground.PlaneHeightAt(xy), height(xy.x(), xy.y()), 1e-12);
+  EXPECT_NEAR(walk.ground.PlaneHeightAt(walk.stance_W, xy), height(xy.x(), xy.y()), 1e-12);
 }
 
 TEST(GroundEstimatorTest, AStepUpIsTakenInOverTheFilterTime) {
   GroundSettings settings;
+  settings.adapt = true;
   settings.height_filter_s = 0.1;
   const double step_up_m = 0.05;
   auto height = [step_up_m](double x, double) { return x > 0.25 ? step_up_m : 0.0; };
@@ -138,7 +141,8 @@ TEST(GroundEstimatorTest, WithoutAdaptTheGroundIsLevelAtTheStanceFoot) {
     TakeStep(&walk, height, 0.1, &jump_m);
     EXPECT_EQ(walk.ground.slope(), Eigen::Vector2d::Zero());
     EXPECT_EQ(walk.ground.height_offset_m(), 0.0);
-    EXPECT_DOUBLE_EQ(walk.ground.ReferenceHeightAt(Eigen::Vector2d(9.0, 9.0)), walk.stance_W.z());
+    EXPECT_DOUBLE_EQ(walk.ground.ReferenceHeightAt(walk.stance_W, Eigen::Vector2d(9.0, 9.0)),
+                     walk.stance_W.z());
   }
 }
 

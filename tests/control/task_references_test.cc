@@ -95,7 +95,9 @@ TEST(TaskReferencesTest, CoMTorsoAndLandingOrientationFollowTheirReferences) {
 
 TEST(TaskReferencesTest, TheLandingHeightFollowsTheStanceFootOnTheGroundPlane) {
   const GaitSettings gait;
-  TaskReferences references(gait);
+  GroundSettings ground;
+  ground.adapt = true;
+  TaskReferences references(gait, ground);
   const Eigen::Matrix2d R_WH = Eigen::Rotation2Dd(0.4).toRotationMatrix();
   const Eigen::Vector2d u_H(0.2, -0.22);
   for (const Eigen::Vector3d& stance_W :
@@ -122,12 +124,14 @@ TEST(TaskReferencesTest, TheLandingHeightFollowsTheStanceFootOnTheGroundPlane) {
 TEST(TaskReferencesTest, TheApexClearsTheHigherEndAndALateFootKeepsDescending) {
   const GaitSettings gait;
   GroundSettings ground;
+  ground.adapt = true;
   ground.late_descent_mps = 0.5;
   TaskReferences references(gait, ground);
   for (double rise_m : {-0.1, 0.0, 0.08}) {
+    // The stance foot at 0, the ground under the landing at rise_m (the plane's slope).
     references.StartSwing(Eigen::Vector3d(0.0, -0.2, 0.0), gait.step_time_s);
-    references.SetLanding(Eigen::Vector3d(0.0, 0.0, rise_m), Eigen::Matrix2d::Identity(),
-                          Eigen::Vector2d(0.2, -0.2));
+    references.SetLanding(Eigen::Vector3d::Zero(), Eigen::Matrix2d::Identity(),
+                          Eigen::Vector2d(0.2, -0.2), Eigen::Vector2d(rise_m / 0.2, 0.0));
     double apex = -1.0;
     ik::IkTargets targets;
     for (int i = 0; i <= 300; ++i) {
