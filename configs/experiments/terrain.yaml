@@ -7,6 +7,8 @@ sim:
   model: models/scene_terrain.xml
 ground:
   adapt: true                    # the fitted ground plane (off by default: docs in walking_settings.h)
-  early_contact_height_m: 0.035  # a step up or a bump: contact above the plan ends the step
+  # A contact 3.5 cm above the plan (a step up, a bump) could end the step early, but the onboard
+  # estimator's leg-load contact fires during the swing (every walk fell in 2-3 s): off.
+  early_contact_height_m: 0
 command:
   - {t_s: 0.0, vx_mps: 0.3, vy_mps: 0.0}

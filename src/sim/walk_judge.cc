@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "robot/kinematics.h"
+#include "sim/world.h"
 
 namespace lipwalk::sim {
 namespace {
@@ -16,21 +17,23 @@ constexpr double kSamplePeriod_s = 0.01;      // of the velocity samples
 
 }  // namespace
 
-bool TorsoFallen(const BaseState& base) {
+bool TorsoFallen(const BaseState& base, const Terrain& terrain) {
   const double tilt_cos = base.orientation_W.toRotationMatrix()(2, 2);
-  return base.position_W.z() < kFallTorsoHeight_m || tilt_cos < kFallTiltCos;
+  const double ground_z = ShapeGroundHeight_m(terrain, base.position_W.x(), base.position_W.y());
+  return base.position_W.z() - ground_z < kFallTorsoHeight_m || tilt_cos < kFallTiltCos;
 }
 
-bool TorsoFallen(const mjData& d) {
+bool TorsoFallen(const mjData& d, const Terrain& terrain) {
   BaseState base;
   base.position_W = Eigen::Map<const Eigen::Vector3d>(d.qpos);
   base.orientation_W = Eigen::Quaterniond(d.qpos[3], d.qpos[4], d.qpos[5], d.qpos[6]);
-  return TorsoFallen(base);
+  return TorsoFallen(base, terrain);
 }
 
 WalkJudge::WalkJudge(const WalkConfig& scenario, const BaseState& start, bool record_velocity,
                      double control_dt_s)
     : command_(scenario.command),
+      terrain_(scenario.world.terrain),
       duration_s_(scenario.sim.duration_s),
       stop_at_end_s_(scenario.sim.stop_at_end_s),
       record_velocity_(record_velocity),
@@ -73,7 +76,7 @@ void WalkJudge::Record(const TickContext& tick) {
 // Then the fail-safe: damping only, for a moment, then the run stops (done()).
 void WalkJudge::DetectFallOrFault(const TickContext& tick) {
   const double t_s = tick.base.time_s;
-  if (!fell_ && TorsoFallen(tick.base)) {
+  if (!fell_ && TorsoFallen(tick.base, terrain_)) {
     fell_ = true;
     fall_time_s_ = t_s;
     tick.controller->EnterDampingMode();

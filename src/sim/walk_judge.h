@@ -15,9 +15,10 @@
 
 namespace lipwalk::sim {
 
-// The fall criterion: torso below 0.55 m or tilted more than 50 deg.
-bool TorsoFallen(const BaseState& base);
-bool TorsoFallen(const mjData& d);
+// The fall criterion: torso less than 0.55 m above the ground under it (the terrain's shape,
+// ShapeGroundHeight_m; walking 3 m down a 10 deg slope is not a fall) or tilted more than 50 deg.
+bool TorsoFallen(const BaseState& base, const Terrain& terrain = Terrain());
+bool TorsoFallen(const mjData& d, const Terrain& terrain = Terrain());
 
 class WalkJudge final : public LoopPart {
  public:
@@ -55,6 +56,7 @@ class WalkJudge final : public LoopPart {
   void MeasureWindow(SegmentResult* result) const;
 
   std::vector<CommandSegment> command_;
+  Terrain terrain_;  // the ground the fall criterion measures the torso from
   double duration_s_;
   double stop_at_end_s_;
   bool record_velocity_;

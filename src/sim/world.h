@@ -15,6 +15,10 @@ namespace lipwalk::sim {
 // model lacks. Called on the world model only.
 void ApplyWorld(const WalkConfig& config, robot::RobotModel* world);
 
+// The ground's height (m, in W) at (x, y) for the terrain's shapes flat, slope, cross slope and
+// step; bumps count as level here (their cells rise at most height_m).
+double ShapeGroundHeight_m(const Terrain& terrain, double x, double y);
+
 // The simulated world and the controller's model are separate: experiments may change one
 // (friction, payload) without the controller knowing.
 struct WalkModels {

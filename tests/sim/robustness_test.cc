@@ -13,10 +13,12 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <vector>
 
 #include "common/data_dir.h"
 #include "common/error.h"
 #include "sim/mujoco_robot.h"
+#include "sim/walk_judge.h"
 #include "sim/walk_runner.h"
 #include "sim/world.h"
 
@@ -177,35 +179,80 @@ robot::RobotModel TerrainWorld(const WalkConfig& config) {
   return world;
 }
 
-TEST(RobustnessTest, TerrainFieldFollowsTheCrossSlopeAndTheStep) {
-  WalkConfig config;
-  config.world.terrain.kind = TerrainKind::kCrossSlope;
-  config.world.terrain.slope_deg = 5.0;
-  config.world.terrain.start_x_m = 1.0;
-  const robot::RobotModel cross = TerrainWorld(config);
-  const double grade = std::tan(5.0 * M_PI / 180.0);
-  EXPECT_NEAR(FieldHeightAt(cross, 0.5, 1.0), 0.0, 1e-6);  // the flat start area
-  for (double y : {-1.0, -0.3, 0.0, 0.4, 1.2}) {
-    // Sampled on the field's 2 cm grid: the height is that of the nearest sample's y.
-    EXPECT_NEAR(FieldHeightAt(cross, 3.0, y), y * grade, 0.01 * grade + 1e-5) << "y " << y;
-    EXPECT_NEAR(FieldHeightAt(cross, 3.0, y), FieldHeightAt(cross, 6.0, y), 1e-6);  // along x
+// Where a ray cast straight down at (x, y) first meets the world (MuJoCo's own geometry: the
+// oracle of the placed boxes), and whether what it meets collides.
+struct RayHit {
+  double z = 0.0;
+  bool collides = false;
+};
+RayHit GroundUnder(const robot::RobotModel& world, double x, double y) {
+  robot::RobotData data(world);
+  mj_kinematics(&world.mj(), &data.mj());
+  const mjtNum from[3] = {x, y, 10.0};
+  const mjtNum down[3] = {0.0, 0.0, -1.0};
+  int geom = -1;
+  // The robot's bodies are excluded by looking away from it (|x| or |y| beyond its feet).
+  const double distance = mj_ray(&world.mj(), &data.mj(), from, down, nullptr, 1, -1, &geom);
+  RayHit hit;
+  hit.z = 10.0 - distance;
+  hit.collides = geom >= 0 && world.mj().geom_contype[geom] != 0;
+  return hit;
+}
+
+// Level ground, slopes, cross slopes and steps are the scene's boxes, placed so that their top
+// faces are the terrain's shape (ShapeGroundHeight_m, which the fall criterion uses too), and
+// the height field no longer collides.
+TEST(RobustnessTest, TerrainShapesAreThePlacedBoxesTopFaces) {
+  std::vector<Terrain> terrains;
+  Terrain terrain;
+  terrain.start_x_m = 1.5;
+  terrain.kind = TerrainKind::kFlat;
+  terrains.push_back(terrain);
+  for (double slope_deg : {10.0, -20.0}) {
+    terrain.kind = TerrainKind::kSlope;
+    terrain.slope_deg = slope_deg;
+    terrains.push_back(terrain);
   }
-  for (double step_m : {0.05, -0.05}) {  // up, then down (below the start area)
-    config.world.terrain = {};
-    config.world.terrain.kind = TerrainKind::kStep;
-    config.world.terrain.height_m = step_m;
-    config.world.terrain.start_x_m = 1.5;
-    const robot::RobotModel step = TerrainWorld(config);
-    EXPECT_NEAR(FieldHeightAt(step, 1.4, 0.0), 0.0, 1e-6) << step_m;
-    EXPECT_NEAR(FieldHeightAt(step, 1.6, 0.3), step_m, 1e-5) << step_m;
-    EXPECT_NEAR(FieldHeightAt(step, 8.0, -0.7), step_m, 1e-5) << step_m;
+  terrain.kind = TerrainKind::kCrossSlope;
+  terrain.slope_deg = 10.0;
+  terrains.push_back(terrain);
+  for (double step_m : {0.05, -0.05}) {
+    terrain.kind = TerrainKind::kStep;
+    terrain.height_m = step_m;
+    terrains.push_back(terrain);
   }
-  // A long downhill stays inside the field's elevation range (not clamped level).
-  config.world.terrain = {};
-  config.world.terrain.kind = TerrainKind::kSlope;
-  config.world.terrain.slope_deg = -10.0;
-  const robot::RobotModel downhill = TerrainWorld(config);
-  EXPECT_NEAR(FieldHeightAt(downhill, 8.0, 0.0), -7.0 * std::tan(10.0 * M_PI / 180.0), 1e-4);
+  for (const Terrain& t : terrains) {
+    WalkConfig config;
+    config.world.terrain = t;
+    const robot::RobotModel world = TerrainWorld(config);
+    const int field = mj_name2id(&world.mj(), mjOBJ_GEOM, "terrain");
+    EXPECT_EQ(world.mj().geom_contype[field], 0) << ToString(t.kind);
+    for (double x : {0.6, 1.4, 1.6, 3.0, 6.0, 9.5}) {
+      for (double y : {-1.5, -0.6, 0.6, 1.5}) {
+        const RayHit hit = GroundUnder(world, x, y);
+        EXPECT_NEAR(hit.z, ShapeGroundHeight_m(t, x, y), 1e-9)
+            << ToString(t.kind) << " " << t.slope_deg << " deg, " << t.height_m << " m at (" << x
+            << ", " << y << ")";
+        EXPECT_TRUE(hit.collides) << ToString(t.kind) << " at (" << x << ", " << y << ")";
+      }
+    }
+  }
+}
+
+// The fall criterion measures the torso from the ground under it: walking down a slope is not a
+// fall, lying on it is.
+TEST(RobustnessTest, TheTorsoHeightOfAFallIsAboveTheGroundUnderIt) {
+  Terrain downhill;
+  downhill.kind = TerrainKind::kSlope;
+  downhill.slope_deg = -10.0;
+  downhill.start_x_m = 1.0;
+  BaseState base;
+  base.orientation_W = Eigen::Quaterniond::Identity();
+  base.position_W = Eigen::Vector3d(6.0, 0.0, 0.95 - 5.0 * std::tan(10.0 * M_PI / 180.0));
+  EXPECT_FALSE(TorsoFallen(base, downhill)) << "0.95 m above the slope";
+  EXPECT_TRUE(TorsoFallen(base)) << "0.07 m above a level floor";
+  base.position_W.z() -= 0.5;
+  EXPECT_TRUE(TorsoFallen(base, downhill)) << "0.45 m above the slope";
 }
 
 TEST(RobustnessTest, BumpsAreSeededBySimSeed) {
@@ -237,17 +284,17 @@ TEST(RobustnessTest, BumpsAreSeededBySimSeed) {
 // A configuration file with a world section runs as it is: the simulation reads the world from
 // the configuration (here a terrain scene, a step down, a payload, noise and latency at once).
 TEST(RobustnessTest, AConfigWithAWorldSectionWalks) {
-  const std::string yaml =
-      "sim: {duration_s: 3.0, model: '" + (DataDir() / "models" / "scene_terrain.xml").string() +
-      "'}\n"
-      "command: [{t_s: 0, vx_mps: 0.1}]\n"
-      "world:\n"
-      "  friction: 0.8\n"
-      "  terrain: {kind: step, height_m: -0.01, start_x_m: 0.5}\n"
-      "  payload: {mass_kg: 2.0, com_offset_m: [0.01, 0, 0]}\n"
-      "  sensors: {encoder_noise_rad: 1e-4, joint_velocity_noise_radps: 1e-3, "
-      "imu_tilt_noise_rad: 1e-4, gyro_noise_radps: 1e-3, latency_ticks: 2}\n"
-      "  actuation_delay_ticks: 1\n";
+  const std::string yaml = "sim: {duration_s: 3.0, model: '" +
+                           (DataDir() / "models" / "scene_terrain.xml").string() +
+                           "'}\n"
+                           "command: [{t_s: 0, vx_mps: 0.1}]\n"
+                           "world:\n"
+                           "  friction: 0.8\n"
+                           "  terrain: {kind: step, height_m: -0.01, start_x_m: 0.5}\n"
+                           "  payload: {mass_kg: 2.0, com_offset_m: [0.01, 0, 0]}\n"
+                           "  sensors: {encoder_noise_rad: 1e-4, joint_velocity_noise_radps: 1e-3, "
+                           "imu_tilt_noise_rad: 1e-4, gyro_noise_radps: 1e-3, latency_ticks: 2}\n"
+                           "  actuation_delay_ticks: 1\n";
   const WalkConfig config = config::ParseWalkConfig(yaml, "world.yaml");
   EXPECT_EQ(config.world.terrain.kind, TerrainKind::kStep);
   EXPECT_EQ(config.world.payload.com_offset_m[0], 0.01);
@@ -262,39 +309,14 @@ TEST(RobustnessTest, AConfigWithAWorldSectionWalks) {
   EXPECT_EQ(models.world.mj().geom_friction[3 * models.world.floor_geom()], 0.8);
 }
 
-TEST(RobustnessTest, TerrainFieldFollowsTheSlopeAndTheSeed) {
-  const std::string path = (DataDir() / "models" / "scene_terrain.xml").string();
-  auto height_at = [](const robot::RobotModel& model, double x, double y) {
-    return FieldHeightAt(model, x, y);
-  };
-  WalkConfig scenario;
-  scenario.world.terrain.kind = TerrainKind::kSlope;
-  scenario.world.terrain.slope_deg = -10.0;
-  robot::RobotModel slope = robot::RobotModel::Load(path);
-  ApplyWorld(scenario, &slope);
-  EXPECT_NEAR(height_at(slope, 0.0, 0.0), 0.0, 1e-6);
-  EXPECT_NEAR(height_at(slope, 3.0, 0.5), -2.0 * std::tan(10.0 * M_PI / 180.0), 1e-5);
-
-  scenario.world.terrain.kind = TerrainKind::kBumps;
-  robot::RobotModel rough_a = robot::RobotModel::Load(path);
-  robot::RobotModel rough_b = robot::RobotModel::Load(path);
-  ApplyWorld(scenario, &rough_a);
-  scenario.sim.seed = 99;
-  ApplyWorld(scenario, &rough_b);
-  double max_height = 0.0;
-  bool differ = false;
-  for (double x = 1.0; x < 4.0; x += 0.05) {
-    const double h = height_at(rough_a, x, 0.1);
-    max_height = std::max(max_height, h);
-    EXPECT_GE(h, -1e-6);
-    EXPECT_LE(h, 0.02 + 1e-6);
-    differ = differ || std::abs(h - height_at(rough_b, x, 0.1)) > 1e-4;
+// The plain scene has neither the height field nor the boxes: a terrain there is an input error.
+TEST(RobustnessTest, ATerrainOnThePlainSceneIsAnInputError) {
+  for (TerrainKind kind : {TerrainKind::kSlope, TerrainKind::kStep, TerrainKind::kBumps}) {
+    WalkConfig scenario;
+    scenario.world.terrain.kind = kind;
+    robot::RobotModel flat = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
+    EXPECT_THROW(ApplyWorld(scenario, &flat), InputError) << ToString(kind);
   }
-  EXPECT_GT(max_height, 0.015);
-  EXPECT_TRUE(differ);
-  // The plain scene has no height field: a terrain there is an input error.
-  robot::RobotModel flat = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
-  EXPECT_THROW(ApplyWorld(scenario, &flat), InputError);
 }
 
 TEST(RobustnessTest, PushTrialsAreSeededAndRunsDoNotDependOnThreads) {
