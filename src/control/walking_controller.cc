@@ -121,6 +121,7 @@ void WalkingController::EndStep() {
   // The LIP state of the last tick is the measured pre-impact state of the step that ends.
   footsteps_.OnTouchdown(lip_.states(), gait_.stance());
   gait_.SwitchStance();
+  swing_contact_s_ = 0.0;
   // The new stance sole, where it really is: the ground's reference (a foothold once settled).
   foothold_pending_ = true;
   ground_.OnTouchdown(kinematics_.site_pose(model_->sole_site(gait_.stance())).position_W,
@@ -132,7 +133,10 @@ void WalkingController::EndStep() {
 bool WalkingController::SwingContactIsEarly() const {
   // Contact above the planned landing: the ground is higher there (a step, a bump, uphill).
   if (!(settings_.ground.early_contact_height_m > 0.0)) return false;
-  if (!foot_contact_[static_cast<int>(gait_.swing())]) return false;
+  if (!foot_contact_[static_cast<int>(gait_.swing())] ||
+      swing_contact_s_ < settings_.ground.early_contact_confirm_s) {
+    return false;
+  }
   const double sole_z_m = kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W.z();
   return sole_z_m > references_.swing_target_W().z() + settings_.gait.landing_depth_m +
                         settings_.ground.early_contact_height_m;
@@ -197,6 +201,8 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   if (gait_.MaybeStartStepping(time_s)) StartSwing();
   if (gait_.stepping()) {
     ground_.Update(dt_s);
+    swing_contact_s_ =
+        foot_contact_[static_cast<int>(gait_.swing())] ? swing_contact_s_ + dt_s : 0.0;
     if (gait_.AdvanceStep(foot_contact_[static_cast<int>(gait_.swing())], SwingContactIsEarly(),
                           dt_s)) {
       EndStep();

@@ -144,6 +144,7 @@ class WalkingController {
   JointVector measured_q_ = JointVector::Zero();
   JointVector measured_qdot_ = JointVector::Zero();
   bool foot_contact_[2] = {true, true};
+  double swing_contact_s_ = 0.0;   // how long the swing foot's contact has lasted (early contact)
   bool foothold_pending_ = false;  // the new stance sole becomes a foothold once settled
 
   bool started_ = false;

@@ -93,6 +93,9 @@ struct GroundSettings {
   // estimator's leg-load contact fires during the swing and ended steps at 0.5 T (fell in 2 s).
   double early_contact_height_m = 0.0;
   double early_touchdown_min_phase = 0.5;
+  // An early contact counts once it has lasted this long: a load estimate's blip in the swing
+  // (the onboard estimator's) is not a touchdown.
+  double early_contact_confirm_s = 0.01;
   // After the planned touchdown without contact the swing foot keeps descending at this speed.
   double late_descent_mps = 0.5;  // with adapt only
 
@@ -112,6 +115,8 @@ struct GroundSettings {
              "contact this far above the planned landing is an early touchdown (0: off)");
     f.Number("early_touchdown_min_phase", &S::early_touchdown_min_phase, Closed(0.3, 1.0),
              "earliest switch on an early touchdown, x T");
+    f.Number("early_contact_confirm_s", &S::early_contact_confirm_s, Closed(0.0, 0.1),
+             "an early contact counts once it has lasted this long");
     f.Number("late_descent_mps", &S::late_descent_mps, Closed(0.0, 2.0),
              "swing foot descent after the planned touchdown without contact");
   }

@@ -309,6 +309,24 @@ TEST(RobustnessTest, AConfigWithAWorldSectionWalks) {
   EXPECT_EQ(models.world.mj().geom_friction[3 * models.world.floor_geom()], 0.8);
 }
 
+// Early contact on the onboard estimate (the default): the leg-load contact blips during the
+// swing, so a contact ends a step early only once it has lasted early_contact_confirm_s. On
+// level ground no step may end early then; counting every blip, steps end early and it falls.
+TEST(RobustnessTest, AnEarlyContactMustLastToEndAStep) {
+  WalkConfig config = Walk(0.3, 6.0);
+  config.sim.model = (DataDir() / "models" / "scene_terrain.xml").string();
+  config.ground.adapt = true;
+  config.ground.early_contact_height_m = 0.035;
+  ASSERT_EQ(config.estimator, estimation::EstimatorKind::kOnboard);
+  ASSERT_GT(config.ground.early_contact_confirm_s, 0.0);
+  const WalkSummary confirmed = RunWalk(config, config, {});
+  EXPECT_FALSE(confirmed.fell) << "fell at " << confirmed.fall_time_s;
+  EXPECT_EQ(confirmed.counters.early_touchdowns, 0);
+  config.ground.early_contact_confirm_s = 0.0;
+  const WalkSummary blips = RunWalk(config, config, {});
+  EXPECT_GT(blips.counters.early_touchdowns, 0);
+}
+
 // The plain scene has neither the height field nor the boxes: a terrain there is an input error.
 TEST(RobustnessTest, ATerrainOnThePlainSceneIsAnInputError) {
   for (TerrainKind kind : {TerrainKind::kSlope, TerrainKind::kStep, TerrainKind::kBumps}) {
