@@ -106,8 +106,11 @@ nlohmann::json BenchIk(int repetitions, robot::RobotKind kind) {
   return json;
 }
 
-nlohmann::json BenchLoop(double duration_s) {
+nlohmann::json BenchLoop(double duration_s, robot::RobotKind kind) {
   config::WalkConfig walk_config = config::DemoConfig();
+  // The robot key first: it sets the other keys' defaults for that robot.
+  config::ApplyOverride(walk_config, std::string("robot=") + robot::RobotKindName(kind),
+                        "bench loop");
   config::ApplyOverride(walk_config, "sim.duration_s=" + std::to_string(duration_s), "bench loop");
   const sim::WalkSummary summary = sim::RunWalk(walk_config, walk_config, sim::RunOptions{});
   nlohmann::json json;
@@ -117,6 +120,7 @@ nlohmann::json BenchLoop(double duration_s) {
   json["simulated_s"] = summary.duration_s;
   json["wall_s"] = summary.wall_time_s;
   json["fell"] = summary.fell;
+  json["robot"] = robot::RobotKindName(kind);
   return json;
 }
 
@@ -144,7 +148,15 @@ void RegisterBenchCommands(CLI::App& app) {
   loop->add_option("--duration", *duration, "simulated seconds of the demo profile")
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
-  loop->callback([duration]() { std::cout << BenchLoop(*duration).dump(2) << "\n"; });
+  auto loop_robot_name = std::make_shared<std::string>("digit_like");
+  loop->add_option("--robot", *loop_robot_name, "digit_like or digit_v3")
+      ->check(CLI::IsMember({"digit_like", "digit_v3"}))
+      ->capture_default_str();
+  loop->callback([duration, loop_robot_name]() {
+    const robot::RobotKind kind =
+        *loop_robot_name == "digit_v3" ? robot::RobotKind::kDigitV3 : robot::RobotKind::kDigitLike;
+    std::cout << BenchLoop(*duration, kind).dump(2) << "\n";
+  });
 }
 
 }  // namespace lipwalk::app
