@@ -6,9 +6,11 @@
 
 #include <algorithm>
 #include <chrono>
+#include <functional>
 #include <iostream>
 #include <memory>
 #include <random>
+#include <string>
 #include <vector>
 
 #include "app/commands.h"
@@ -124,6 +126,17 @@ nlohmann::json BenchLoop(double duration_s, robot::RobotKind kind) {
   return json;
 }
 
+// `--robot digit_like|digit_v3` on a bench subcommand; the chosen robot, read after parsing.
+std::function<robot::RobotKind()> AddRobotOption(CLI::App* command) {
+  auto name = std::make_shared<std::string>("digit_like");
+  command->add_option("--robot", *name, "digit_like or digit_v3")
+      ->check(CLI::IsMember({"digit_like", "digit_v3"}))
+      ->capture_default_str();
+  return [name]() {
+    return *name == "digit_v3" ? robot::RobotKind::kDigitV3 : robot::RobotKind::kDigitLike;
+  };
+}
+
 }  // namespace
 
 void RegisterBenchCommands(CLI::App& app) {
@@ -134,28 +147,18 @@ void RegisterBenchCommands(CLI::App& app) {
   ik->add_option("--repetitions", *repetitions, "ticks to time")
       ->check(CLI::Range(100, 10000000))
       ->capture_default_str();
-  auto robot_name = std::make_shared<std::string>("digit_like");
-  ik->add_option("--robot", *robot_name, "digit_like or digit_v3")
-      ->check(CLI::IsMember({"digit_like", "digit_v3"}))
-      ->capture_default_str();
-  ik->callback([repetitions, robot_name]() {
-    const robot::RobotKind kind =
-        *robot_name == "digit_v3" ? robot::RobotKind::kDigitV3 : robot::RobotKind::kDigitLike;
-    std::cout << BenchIk(*repetitions, kind).dump(2) << "\n";
+  const std::function<robot::RobotKind()> ik_robot = AddRobotOption(ik);
+  ik->callback([repetitions, ik_robot]() {
+    std::cout << BenchIk(*repetitions, ik_robot()).dump(2) << "\n";
   });
   auto duration = std::make_shared<double>(20.0);
   CLI::App* loop = bench->add_subcommand("loop", "The closed loop (simulation + controller)");
   loop->add_option("--duration", *duration, "simulated seconds of the demo profile")
       ->check(CLI::Range(1.0, 3600.0))
       ->capture_default_str();
-  auto loop_robot_name = std::make_shared<std::string>("digit_like");
-  loop->add_option("--robot", *loop_robot_name, "digit_like or digit_v3")
-      ->check(CLI::IsMember({"digit_like", "digit_v3"}))
-      ->capture_default_str();
-  loop->callback([duration, loop_robot_name]() {
-    const robot::RobotKind kind =
-        *loop_robot_name == "digit_v3" ? robot::RobotKind::kDigitV3 : robot::RobotKind::kDigitLike;
-    std::cout << BenchLoop(*duration, kind).dump(2) << "\n";
+  const std::function<robot::RobotKind()> loop_robot = AddRobotOption(loop);
+  loop->callback([duration, loop_robot]() {
+    std::cout << BenchLoop(*duration, loop_robot()).dump(2) << "\n";
   });
 }
 
