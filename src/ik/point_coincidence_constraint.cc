@@ -28,6 +28,12 @@ BodyPoint SitePoint(const robot::RobotModel& model, int site_id) {
 }
 
 PointCoincidenceConstraint::PointCoincidenceConstraint(const robot::RobotModel& model,
+                                                       const robot::LoopClosure& closure)
+    : PointCoincidenceConstraint(
+          model, BodyPoint{closure.body1, Eigen::Map<const Eigen::Vector3d>(closure.anchor1_B)},
+          BodyPoint{closure.body2, Eigen::Map<const Eigen::Vector3d>(closure.anchor2_B)}) {}
+
+PointCoincidenceConstraint::PointCoincidenceConstraint(const robot::RobotModel& model,
                                                        const BodyPoint& a, const BodyPoint& b)
     : Constraint("point_coincidence", 3, 0, false),
       a_(a),

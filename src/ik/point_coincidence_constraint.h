@@ -25,6 +25,8 @@ class PointCoincidenceConstraint final : public Constraint {
  public:
   PointCoincidenceConstraint(const robot::RobotModel& model, const BodyPoint& a,
                              const BodyPoint& b);
+  // One of the model's loop closures (its two anchors, as the MJCF's connect equality has them).
+  PointCoincidenceConstraint(const robot::RobotModel& model, const robot::LoopClosure& closure);
 
   void ComputeEqualities(robot::Kinematics& kinematics, Eigen::Ref<Eigen::MatrixXd> matrix,
                          Eigen::Ref<Eigen::VectorXd> rhs) override;

@@ -66,10 +66,7 @@ struct QpInverseKinematics::WalkingSets {
     right_forward_sign = model.arm_forward_sign(Side::kRight);
     // Closed chains (Digit v3): each rod's end stays on the link it drives.
     for (const robot::LoopClosure& c : model.closures()) {
-      closures.push_back(std::make_unique<PointCoincidenceConstraint>(
-          model,
-          BodyPoint{c.body1, Eigen::Vector3d(c.anchor1_B[0], c.anchor1_B[1], c.anchor1_B[2])},
-          BodyPoint{c.body2, Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2])}));
+      closures.push_back(std::make_unique<PointCoincidenceConstraint>(model, c));
     }
     auto add_chain_constraints = [this](IkSolver& solver) {
       if (springs.equality_rows() > 0) solver.AddConstraint(&springs);

@@ -127,10 +127,7 @@ TEST(DigitV3Closures, JacobianRowsMatchFiniteDifferencesOnTheManifold) {
     for (int v = 0; v < model.nv(); ++v) direction(v) = normal(rng);
     const Eigen::VectorXd zero = Eigen::VectorXd::Zero(model.nv());
     for (const robot::LoopClosure& c : model.closures()) {
-      PointCoincidenceConstraint closure(
-          model,
-          BodyPoint{c.body1, Eigen::Vector3d(c.anchor1_B[0], c.anchor1_B[1], c.anchor1_B[2])},
-          BodyPoint{c.body2, Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2])});
+      PointCoincidenceConstraint closure(model, c);
       kinematics.Update(qpos, zero);
       Eigen::MatrixXd jacobian(3, model.nv());
       Eigen::VectorXd rhs(3);
@@ -189,10 +186,7 @@ struct SingleSupportSet {
     com.set_weight(2, 100.0);
     com.set_gain(2, 10.0);
     for (const robot::LoopClosure& c : Model().closures()) {
-      closures.push_back(std::make_unique<PointCoincidenceConstraint>(
-          Model(),
-          BodyPoint{c.body1, Eigen::Vector3d(c.anchor1_B[0], c.anchor1_B[1], c.anchor1_B[2])},
-          BodyPoint{c.body2, Eigen::Vector3d(c.anchor2_B[0], c.anchor2_B[1], c.anchor2_B[2])}));
+      closures.push_back(std::make_unique<PointCoincidenceConstraint>(Model(), c));
     }
     for (Task* task : std::vector<Task*>{&com, &torso, &swing_position, &swing_orientation,
                                          &damping, &posture}) {
