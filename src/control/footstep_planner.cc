@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "lip/step_gains.h"
+#include "lip/step_timing.h"
 
 namespace lipwalk::control {
 namespace {
@@ -18,9 +19,6 @@ FootstepPlanner::FootstepPlanner(const WalkingSettings& settings, std::mt19937_6
     : gait_(settings.gait),
       footstep_(settings.footstep),
       params_{settings.gait.com_height_m, settings.gait.step_time_s},
-      step_map_(lip::StepToStepMap(params_)),
-      sagittal_K_(lip::MakeGain(params_, footstep_.Gain(footstep_.sagittal_gain))),
-      frontal_K_(lip::MakeGain(params_, footstep_.Gain(footstep_.frontal_gain))),
       sagittal_law_(lip::SagittalFootstepLaw::Make(params_, 0.0)),
       frontal_law_(lip::FrontalFootstepLaw::Make(params_, 0.0, settings.gait.step_width_m)),
       sagittal_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
@@ -30,6 +28,20 @@ FootstepPlanner::FootstepPlanner(const WalkingSettings& settings, std::mt19937_6
     plane->hidden_this_step = zero;
     plane->hidden_last_step = zero;
   }
+  MakeGains();
+  plan_.step_end_s = params_.step_time_s;
+}
+
+void FootstepPlanner::MakeGains() {
+  step_map_ = lip::StepToStepMap(params_);
+  sagittal_K_ = lip::MakeGain(params_, footstep_.Gain(footstep_.sagittal_gain));
+  frontal_K_ = lip::MakeGain(params_, footstep_.Gain(footstep_.frontal_gain));
+}
+
+void FootstepPlanner::SetStepTime(double step_time_s) {
+  if (step_time_s == params_.step_time_s) return;
+  params_.step_time_s = step_time_s;
+  MakeGains();
 }
 
 double FootstepPlanner::Regulate(PlaneRegulator* regulator, bool enabled,
@@ -76,7 +88,7 @@ void FootstepPlanner::OnTouchdown(const LipPlaneStates& lip, robot::Side ending_
 }
 
 void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
-                           const WalkCommand& applied, double phase) {
+                           const WalkCommand& applied, const StepClock& clock) {
   const lip::Side lip_stance = ToLipSide(stance);
   sagittal_law_ = lip::SagittalFootstepLaw::Make(params_, applied.vx_mps, sagittal_K_);
   frontal_law_ =
@@ -84,13 +96,39 @@ void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
   plan_.x_star = sagittal_law_.x_star;
   plan_.y_star = frontal_law_.Target(lip_stance);
 
-  if (phase >= gait_.swing_target_freeze_phase) frozen_ = true;
+  if (clock.phase() >= gait_.swing_target_freeze_phase) frozen_ = true;
   if (frozen_) return;
+  plan_.step_end_s = clock.end_s;
   const double mirror = stance == robot::Side::kLeft ? -1.0 : 1.0;
   plan_.phi_x_m = Regulate(&sagittal_, footstep_.sagittal.adapt, lip.x_pre, applied, 1.0);
   plan_.phi_y_m = Regulate(&frontal_, footstep_.frontal.adapt, lip.y_pre, applied, mirror);
-  const double u_x = sagittal_law_.Placement(lip.x_pre, plan_.phi_x_m);
-  const double u_y = frontal_law_.Placement(lip.y_pre, lip_stance, plan_.phi_y_m);
+  Eigen::Vector2d x_pre = lip.x_pre;
+  Eigen::Vector2d y_pre = lip.y_pre;
+  if (gait_.timing.adapt) {
+    const lip::StepBounds bounds{footstep_.max_step_length_m, footstep_.min_step_width_m,
+                                 footstep_.max_step_width_m};
+    lip::StepTimingProblem problem;
+    problem.x_now = lip.x;
+    problem.y_now = lip.y;
+    problem.stance = lip_stance;
+    problem.time_in_step_s = clock.time_in_step_s;
+    problem.nominal_end_s = clock.nominal_end_s;
+    // Not moved nearer than min_time_to_touchdown_s to now, but an end already that near stays.
+    problem.earliest_end_s = std::max(
+        gait_.timing.min_step_time_s,
+        std::min(clock.time_in_step_s + gait_.timing.min_time_to_touchdown_s, clock.end_s));
+    problem.latest_end_s = gait_.timing.max_step_time_s;
+    problem.phi_x_m = plan_.phi_x_m;
+    problem.phi_y_m = plan_.phi_y_m;
+    plan_.step_end_s =
+        lip::ChooseStepEnd(params_, sagittal_law_, frontal_law_, bounds, problem).end_s;
+    const Eigen::Matrix2d to_end =
+        lip::Propagator(params_, std::max(plan_.step_end_s - clock.time_in_step_s, 0.0));
+    x_pre = to_end * lip.x;
+    y_pre = to_end * lip.y;
+  }
+  const double u_x = sagittal_law_.Placement(x_pre, plan_.phi_x_m);
+  const double u_y = frontal_law_.Placement(y_pre, lip_stance, plan_.phi_y_m);
   // Within reach, and the left foot lands to the left of the right one and vice versa.
   const double max_len = footstep_.max_step_length_m;
   const double u_x_clamped = std::clamp(u_x, -max_len, max_len);

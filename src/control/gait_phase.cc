@@ -5,11 +5,13 @@
 
 namespace lipwalk::control {
 
-bool GaitPhase::MaybeStartStepping(double time_since_start_s) {
+bool GaitPhase::MaybeStartStepping(double time_since_start_s, double nominal_step_time_s) {
   if (mode_ != GaitMode::kStanding || time_since_start_s < gait_.stand_s) return false;
   mode_ = GaitMode::kStepping;
   stance_ = robot::Side::kLeft;
-  step_start_offset_s_ = 0.5 * gait_.step_time_s;
+  nominal_step_time_s_ = nominal_step_time_s;
+  step_end_s_ = nominal_step_time_s;
+  step_start_offset_s_ = 0.5 * nominal_step_time_s;
   time_in_step_s_ = step_start_offset_s_;
   time_since_touchdown_s_ = 1.0;  // the stance leg is already loaded: no Kd ramp
   return true;
@@ -27,7 +29,10 @@ bool GaitPhase::AdvanceStep(bool swing_foot_contact, bool early_contact, double 
   return ends;
 }
 
-void GaitPhase::SwitchStance() {
+void GaitPhase::SwitchStance(double nominal_step_time_s) {
+  if (step_end_s_ != nominal_step_time_s_) ++retimed_steps_;
+  nominal_step_time_s_ = nominal_step_time_s;
+  step_end_s_ = nominal_step_time_s;
   stance_ = robot::Other(stance_);
   ++steps_;
   time_in_step_s_ = 0.0;
@@ -43,8 +48,6 @@ void GaitPhase::UpdateStopped(double applied_vx_mps, double applied_vy_mps) {
   }
 }
 
-double GaitPhase::TimeToTouchdown_s() const {
-  return std::max(0.0, gait_.step_time_s - time_in_step_s_);
-}
+double GaitPhase::TimeToTouchdown_s() const { return std::max(0.0, step_end_s_ - time_in_step_s_); }
 
 }  // namespace lipwalk::control

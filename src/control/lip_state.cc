@@ -1,8 +1,9 @@
 #include "control/lip_state.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 
-#include "lip/footstep_controller.h"
+#include "lip/lip_model.h"
 
 namespace lipwalk::control {
 
@@ -25,7 +26,7 @@ Eigen::Vector2d LipStateEstimator::Velocity_W(const robot::Kinematics& kinematic
 
 const LipPlaneStates& LipStateEstimator::Update(const robot::Kinematics& kinematics,
                                                 robot::Side stance, double planning_heading_rad,
-                                                double time_in_step_s) {
+                                                double time_to_step_end_s) {
   const Eigen::Vector3d stance_W = kinematics.site_pose(model_->sole_site(stance)).position_W;
   states_.stance_foot_W = stance_W;
   states_.R_WH = Eigen::Rotation2Dd(planning_heading_rad).toRotationMatrix();
@@ -34,8 +35,9 @@ const LipPlaneStates& LipStateEstimator::Update(const robot::Kinematics& kinemat
   const Eigen::Vector2d velocity = states_.R_WH.transpose() * Velocity_W(kinematics, stance_W);
   states_.x = Eigen::Vector2d(com_rel.x(), velocity.x());
   states_.y = Eigen::Vector2d(com_rel.y(), velocity.y());
-  states_.x_pre = lip::PredictPreImpact(params_, states_.x, time_in_step_s);
-  states_.y_pre = lip::PredictPreImpact(params_, states_.y, time_in_step_s);
+  const Eigen::Matrix2d to_end = lip::Propagator(params_, std::max(time_to_step_end_s, 0.0));
+  states_.x_pre = to_end * states_.x;
+  states_.y_pre = to_end * states_.y;
   return states_;
 }
 

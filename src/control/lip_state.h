@@ -26,10 +26,10 @@ class LipStateEstimator {
   LipStateEstimator(const robot::RobotModel& model, const GaitSettings& gait,
                     VelocitySource velocity_source);
 
-  // `planning_heading_rad`: the heading the step is planned in; `time_in_step_s` since the
-  // step's (nominal) start, for the end-of-step prediction.
+  // `planning_heading_rad`: the heading the step is planned in; `time_to_step_end_s` from now
+  // to the step's planned end, for the end-of-step prediction.
   const LipPlaneStates& Update(const robot::Kinematics& kinematics, robot::Side stance,
-                               double planning_heading_rad, double time_in_step_s);
+                               double planning_heading_rad, double time_to_step_end_s);
   const LipPlaneStates& states() const { return states_; }
   const lip::LipParams& params() const { return params_; }
 

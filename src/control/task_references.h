@@ -23,6 +23,8 @@ class TaskReferences {
 
   // A new swing starts at `liftoff_W` and lasts `duration_s`.
   void StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s);
+  // Timing adaptation moved the touchdown: the swing's path is stretched (or shortened) to it.
+  void SetSwingDuration(double duration_s) { swing_.duration_s = duration_s; }
   // The landing point: `u_H` from the stance foot in the planning heading frame R_WH, on the
   // ground plane through the stance foot with gradient `ground_slope_W` (dz/dx, dz/dy).
   void SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,

@@ -113,6 +113,7 @@ void WalkingController::Start() {
 }
 
 void WalkingController::StartSwing() {
+  footsteps_.SetStepTime(gait_.nominal_step_time_s());
   references_.StartSwing(kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W,
                          gait_.swing_duration_s());
 }
@@ -120,7 +121,7 @@ void WalkingController::StartSwing() {
 void WalkingController::EndStep() {
   // The LIP state of the last tick is the measured pre-impact state of the step that ends.
   footsteps_.OnTouchdown(lip_.states(), gait_.stance());
-  gait_.SwitchStance();
+  gait_.SwitchStance(settings_.gait.NominalStepTime_s(command_.applied().vx_mps));
   swing_contact_s_ = 0.0;
   // The new stance sole, where it really is: the ground's reference (a foothold once settled).
   foothold_pending_ = true;
@@ -144,12 +145,20 @@ bool WalkingController::SwingContactIsEarly() const {
 
 void WalkingController::PlanStep() {
   // The step is planned in the heading the robot will have half a step past touchdown.
-  const double planning_heading_rad = command_.HeadingAhead_rad(
-      gait_.TimeToTouchdown_s() + settings_.gait.turn_lookahead_steps * settings_.gait.step_time_s);
+  const double planning_heading_rad =
+      command_.HeadingAhead_rad(gait_.TimeToTouchdown_s() +
+                                settings_.gait.turn_lookahead_steps * gait_.nominal_step_time_s());
   const LipPlaneStates& lip =
-      lip_.Update(kinematics_, gait_.stance(), planning_heading_rad, gait_.time_in_step_s());
-  footsteps_.Plan(lip, gait_.stance(), command_.applied(), gait_.phase());
+      lip_.Update(kinematics_, gait_.stance(), planning_heading_rad, gait_.TimeToTouchdown_s());
+  footsteps_.Plan(
+      lip, gait_.stance(), command_.applied(),
+      StepClock{gait_.time_in_step_s(), gait_.nominal_step_time_s(), gait_.step_end_s()});
   const FootstepPlan& plan = footsteps_.plan();
+  if (plan.step_end_s != gait_.step_end_s()) {
+    // Timing adaptation moved the end: the swing's path is stretched to it.
+    gait_.SetStepEnd(plan.step_end_s);
+    references_.SetSwingDuration(gait_.swing_duration_s());
+  }
   references_.SetLanding(lip.stance_foot_W, lip.R_WH, Eigen::Vector2d(plan.u_x_m, plan.u_y_m),
                          ground_.slope());
 }
@@ -198,7 +207,10 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   command_.Update(command, time_s >= walk_start_s && !gait_.stop_requested(), gait_.stepping(),
                   dt_s);
 
-  if (gait_.MaybeStartStepping(time_s)) StartSwing();
+  if (gait_.MaybeStartStepping(time_s,
+                               settings_.gait.NominalStepTime_s(command_.applied().vx_mps))) {
+    StartSwing();
+  }
   if (gait_.stepping()) {
     ground_.Update(dt_s);
     swing_contact_s_ =
@@ -303,6 +315,7 @@ void WalkingController::PublishTelemetry() {
   t.ground_slope_W = ground_.slope();
   t.ground_height_offset_m = ground_.height_offset_m();
   t.early_touchdowns = gait_.early_touchdowns();
+  t.retimed_steps = gait_.retimed_steps();
   const FootstepPlan& plan = footsteps_.plan();
   t.x_star = plan.x_star;
   t.y_star = plan.y_star;

@@ -63,6 +63,7 @@ struct ControllerTelemetry {
   Eigen::Vector2d ground_slope_W = Eigen::Vector2d::Zero();  // the fitted ground's dz/dx, dz/dy
   double ground_height_offset_m = 0.0;  // the CoM height reference's jump still to take in
   int early_touchdowns = 0;             // steps ended on contact above the planned landing
+  int retimed_steps = 0;                // steps that ended at an adapted time (gait.timing.adapt)
   Eigen::Vector3d swing_target_W = Eigen::Vector3d::Zero();     // landing point
   Eigen::Vector3d swing_reference_W = Eigen::Vector3d::Zero();  // trajectory sample now
   Eigen::Vector3d swing_foot_W = Eigen::Vector3d::Zero();       // measured

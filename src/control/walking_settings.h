@@ -4,7 +4,9 @@
 // configuration: src/config reads and writes them as the YAML sections of the same names, and
 // the stages read them as they are. The why of each value is in docs/tuning.md.
 
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <cstdint>
 
 #include "adaptation/neural_regulator.h"
@@ -17,6 +19,35 @@ namespace lipwalk::control {
 
 using settings::Closed;
 using settings::OpenClosed;
+
+// Each step's duration: shorter at speed, and moved within a window when the footstep law would
+// otherwise ask for a step beyond its bounds (after a push). Both off by default.
+struct StepTimingSettings {
+  bool adapt = false;
+  // A step's nominal duration, chosen at its start: gait.step_time_s - this x |applied vx|, not
+  // below min_step_time_s.
+  double shortening_s_per_mps = 0.0;
+  double min_step_time_s = 0.2;
+  double max_step_time_s = 0.4;  // with adapt: the latest end
+  // With adapt: the end is never moved nearer than this to now (the swing must still get there).
+  double min_time_to_touchdown_s = 0.05;
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = StepTimingSettings;
+    f.Flag("adapt", &S::adapt, "end a step early or late when its placement would be clamped");
+    f.Number("shortening_s_per_mps", &S::shortening_s_per_mps, Closed(0.0, 0.2),
+             "nominal step time = gait.step_time_s - this x |vx|");
+    f.Number("min_step_time_s", &S::min_step_time_s, Closed(0.1, 0.6),
+             "shortest step (nominal and adapted)");
+    f.Number("max_step_time_s", &S::max_step_time_s, Closed(0.2, 1.0), "latest adapted end");
+    f.Number("min_time_to_touchdown_s", &S::min_time_to_touchdown_s, Closed(0.0, 0.2),
+             "an adapted end is at least this far from now");
+    f.Invariant(
+        "max_step_time_s", [](const S& s) { return s.max_step_time_s > s.min_step_time_s; },
+        "must be larger than min_step_time_s");
+  }
+};
 
 // Step timing, the LIP template and the swing foot's path.
 struct GaitSettings {
@@ -42,6 +73,14 @@ struct GaitSettings {
   // momentum offsets the swing leg's instead of the stance foot's friction (at 1 m/s the stance
   // foot twisted up to 0.5 rad a step without it). 0: arms held.
   double arm_swing_rad_per_m = 2.0;
+  StepTimingSettings timing;
+
+  // The nominal duration of a step started at applied forward speed `vx_mps`.
+  double NominalStepTime_s(double vx_mps) const {
+    const double shortened = step_time_s - timing.shortening_s_per_mps * std::abs(vx_mps);
+    return timing.shortening_s_per_mps > 0.0 ? std::max(shortened, timing.min_step_time_s)
+                                             : step_time_s;
+  }
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -68,6 +107,16 @@ struct GaitSettings {
              "turning: steps planned in the heading of touchdown + this x T");
     f.Number("arm_swing_rad_per_m", &S::arm_swing_rad_per_m, Closed(0.0, 5.0),
              "shoulder pitch against the same-side leg, per metre of swing-foot lead");
+    f.Section("timing", &S::timing, "step duration: speed schedule and push adaptation");
+    f.Invariant(
+        "step_time_s",
+        [](const S& s) {
+          const bool used = s.timing.adapt || s.timing.shortening_s_per_mps > 0.0;
+          return !used || (s.timing.min_step_time_s <= s.step_time_s &&
+                           s.step_time_s <= s.timing.max_step_time_s);
+        },
+        "must lie in [timing.min_step_time_s, timing.max_step_time_s] when timing.adapt or "
+        "timing.shortening_s_per_mps is set");
   }
 };
 

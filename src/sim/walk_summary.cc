@@ -63,6 +63,7 @@ std::string SummaryJson(const WalkSummary& summary) {
                     {"reference_clamps", c.reference_clamps},
                     {"late_touchdowns", c.late_touchdowns},
                     {"early_touchdowns", c.early_touchdowns},
+                    {"retimed_steps", c.retimed_steps},
                     {"invalid_measurements", c.invalid_measurements},
                     {"invalid_measurements_limit", control::kMaxConsecutiveInvalidMeasurements},
                     {"invalid_measurement_fault", c.invalid_measurement_fault},

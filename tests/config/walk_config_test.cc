@@ -267,18 +267,30 @@ TEST(WalkConfigKeys, EachBoundedKeyIsRangeChecked) {
     if (StartsWith(key.path, "world.")) world_keys.insert(key.path);
   }
   EXPECT_GT(checked, 50);
-  for (const char* path :
-       {"world.friction", "world.terrain.slope_deg", "world.terrain.height_m",
-        "world.terrain.cell_m", "world.terrain.start_x_m", "world.payload.mass_kg",
-        "world.payload.com_offset_m", "world.sensors.encoder_resolution_rad",
-        "world.sensors.encoder_noise_rad", "world.sensors.joint_velocity_filter_s",
-        "world.sensors.joint_velocity_noise_radps", "world.sensors.torque_noise_Nm",
-        "world.sensors.imu_tilt_noise_rad", "world.sensors.imu_yaw_drift_radps",
-        "world.sensors.gyro_noise_radps", "world.sensors.gyro_bias_walk_radps_per_sqrt_s",
-        "world.sensors.accelerometer_noise_mps2", "world.sensors.accelerometer_bias_mps2",
-        "world.sensors.latency_ticks", "world.sensors.robot_estimate.velocity_noise_mps",
-        "world.sensors.robot_estimate.velocity_bias_mps", "world.actuation_delay_ticks",
-        "world.measurement_fault.t_s", "world.measurement_fault.ticks"}) {
+  for (const char* path : {"world.friction",
+                           "world.terrain.slope_deg",
+                           "world.terrain.height_m",
+                           "world.terrain.cell_m",
+                           "world.terrain.start_x_m",
+                           "world.payload.mass_kg",
+                           "world.payload.com_offset_m",
+                           "world.sensors.encoder_resolution_rad",
+                           "world.sensors.encoder_noise_rad",
+                           "world.sensors.joint_velocity_filter_s",
+                           "world.sensors.joint_velocity_noise_radps",
+                           "world.sensors.torque_noise_Nm",
+                           "world.sensors.imu_tilt_noise_rad",
+                           "world.sensors.imu_yaw_drift_radps",
+                           "world.sensors.gyro_noise_radps",
+                           "world.sensors.gyro_bias_walk_radps_per_sqrt_s",
+                           "world.sensors.accelerometer_noise_mps2",
+                           "world.sensors.accelerometer_bias_mps2",
+                           "world.sensors.latency_ticks",
+                           "world.sensors.robot_estimate.velocity_noise_mps",
+                           "world.sensors.robot_estimate.velocity_bias_mps",
+                           "world.actuation_delay_ticks",
+                           "world.measurement_fault.t_s",
+                           "world.measurement_fault.ticks"}) {
     EXPECT_EQ(world_keys.count(path), 1u) << path;
   }
 }
@@ -565,6 +577,20 @@ TEST(ApplyOverride, SetsOneKey) {
   EXPECT_EQ(c, expected);
 }
 
+TEST(ApplyOverride, TheStepTimeMustLieInTheTimingWindowWhenTimingIsUsed) {
+  WalkConfig c;
+  ApplyOverride(c, "gait.step_time_s=0.5", "--set");  // timing off: any step time
+  c = WalkConfig{};
+  ApplyOverride(c, "gait.timing.adapt=true", "--set");
+  const WalkConfig before = c;
+  EXPECT_EQ(ErrorOf([&] { ApplyOverride(c, "gait.step_time_s=0.5", "--set"); }),
+            "--set: gait.step_time_s: must lie in [timing.min_step_time_s, timing.max_step_time_s] "
+            "when timing.adapt or timing.shortening_s_per_mps is set (got 0.5)");
+  EXPECT_EQ(c, before);
+  EXPECT_EQ(ErrorOf([&] { ApplyOverride(c, "gait.timing.max_step_time_s=0.2", "--set"); }),
+            "--set: gait.timing.max_step_time_s: must be larger than min_step_time_s (got 0.2)");
+}
+
 TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
   WalkConfig c;
   c.gait.stand_s = 2.0;
@@ -577,7 +603,7 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
             "are: step_time_s, step_width_m, com_height_m, swing_clearance_m, landing_depth_m, "
             "touchdown_min_phase, late_touchdown_phase, swing_target_freeze_phase, "
             "swing_horizontal_finish_phase, stand_s, "
-            "step_in_place_s, turn_lookahead_steps, arm_swing_rad_per_m");
+            "step_in_place_s, turn_lookahead_steps, arm_swing_rad_per_m, timing");
   EXPECT_EQ(error("sim.duration_s=abc"), "--set: sim.duration_s: expected a number, got \"abc\"");
   EXPECT_EQ(error("sim.duration_s=0"), "--set: sim.duration_s: 0 is out of range (0, 3600]");
   EXPECT_EQ(error("gait"), "--set: expected key.path=value, got \"gait\"");

@@ -16,6 +16,12 @@ namespace {
 
 using robot::Side;
 
+// The clock at `phase` of a nominal 0.3 s step (the default T).
+StepClock AtPhase(double phase) {
+  const double step_time_s = GaitSettings{}.step_time_s;
+  return StepClock{phase * step_time_s, step_time_s, step_time_s};
+}
+
 struct ClosedLoopResult {
   double mean_error_y = 0.0;  // mean ||e_y|| over the last steps
   double max_abs_phi_y_m = 0.0;
@@ -40,7 +46,7 @@ ClosedLoopResult RunFrontal(bool adapt, double narrower_m, int steps) {
   for (int step = 0; step < steps; ++step) {
     lip.y_pre = lip::PredictPreImpact(params, lip.y, 0.0);
     lip.x_pre = lip::PredictPreImpact(params, lip.x, 0.0);
-    planner.Plan(lip, stance, WalkCommand{}, 0.0);
+    planner.Plan(lip, stance, WalkCommand{}, AtPhase(0.0));
     const double lateral_sign = stance == Side::kRight ? 1.0 : -1.0;  // where the swing foot lands
     const double landed_y_m = planner.plan().u_y_m - lateral_sign * narrower_m;
     // The step ends at the predicted state (exact model); learn, then switch.
@@ -85,16 +91,16 @@ TEST(FootstepPlannerTest, TheLandingPointHoldsAfterTheFreezePhase) {
   LipPlaneStates lip;
   lip.x_pre = Eigen::Vector2d(0.05, 0.2);
   lip.y_pre = Eigen::Vector2d(-0.1, 0.1);
-  planner.Plan(lip, Side::kLeft, WalkCommand{0.2, 0.0, 0.0}, 0.5);
+  planner.Plan(lip, Side::kLeft, WalkCommand{0.2, 0.0, 0.0}, AtPhase(0.5));
   const FootstepPlan before = planner.plan();
   lip.x_pre.x() += 0.05;  // the prediction moves after the freeze: the landing point does not
   planner.Plan(lip, Side::kLeft, WalkCommand{0.2, 0.0, 0.0},
-               settings.gait.swing_target_freeze_phase);
+               AtPhase(settings.gait.swing_target_freeze_phase));
   EXPECT_EQ(planner.plan().u_x_m, before.u_x_m);
   EXPECT_EQ(planner.plan().u_y_m, before.u_y_m);
   // The next step's landing point follows its prediction again.
   planner.OnTouchdown(lip, Side::kLeft);
-  planner.Plan(lip, Side::kRight, WalkCommand{0.2, 0.0, 0.0}, 0.1);
+  planner.Plan(lip, Side::kRight, WalkCommand{0.2, 0.0, 0.0}, AtPhase(0.1));
   EXPECT_NE(planner.plan().u_x_m, before.u_x_m);
 }
 
@@ -104,10 +110,46 @@ TEST(FootstepPlannerTest, StepsNeverCrossAndClampsAreCounted) {
   FootstepPlanner planner(settings, rng);
   LipPlaneStates lip;
   lip.y_pre = Eigen::Vector2d(0.3, 2.0);  // falling far to the left on a left stance
-  planner.Plan(lip, Side::kLeft, WalkCommand{}, 0.1);
+  planner.Plan(lip, Side::kLeft, WalkCommand{}, AtPhase(0.1));
   // The right foot lands to the right of the left one, at least the minimum width.
   EXPECT_LE(planner.plan().u_y_m, -settings.footstep.min_step_width_m);
   EXPECT_EQ(planner.clamps(), 1);
+}
+
+TEST(FootstepPlannerTest, APushedStepIsRetimedInsteadOfClampedWithTimingAdaptation) {
+  for (const bool adapt : {false, true}) {
+    SCOPED_TRACE(adapt);
+    WalkingSettings settings;
+    settings.gait.timing.adapt = adapt;
+    std::mt19937_64 rng(7);
+    FootstepPlanner planner(settings, rng);
+    const lip::LipParams params{settings.gait.com_height_m, settings.gait.step_time_s};
+    const WalkCommand command{0.5, 0.0, 0.0};
+    const lip::SagittalFootstepLaw law = lip::SagittalFootstepLaw::Make(params, 0.5);
+    const lip::FrontalFootstepLaw frontal =
+        lip::FrontalFootstepLaw::Make(params, 0.0, settings.gait.step_width_m);
+    // Mid-step on the orbits, then pushed forward by 0.85 m/s.
+    LipPlaneStates lip;
+    lip.x = lip::Propagator(params, -0.15) * law.x_star + Eigen::Vector2d(0.0, 0.85);
+    lip.y = lip::Propagator(params, -0.15) * frontal.Target(lip::Side::kLeft);
+    lip.x_pre = lip::PredictPreImpact(params, lip.x, 0.15);
+    lip.y_pre = lip::PredictPreImpact(params, lip.y, 0.15);
+    planner.Plan(lip, Side::kLeft, command, AtPhase(0.5));
+    if (adapt) {
+      EXPECT_LT(planner.plan().step_end_s, settings.gait.step_time_s);
+      EXPECT_GE(planner.plan().step_end_s, settings.gait.timing.min_step_time_s);
+      EXPECT_EQ(planner.clamps(), 0);
+      EXPECT_LE(planner.plan().u_x_m, settings.footstep.max_step_length_m);
+      // The placement is the law's at the state predicted to the new end.
+      const double to_end_s = planner.plan().step_end_s - 0.15;
+      EXPECT_NEAR(planner.plan().u_x_m, law.Placement(lip::Propagator(params, to_end_s) * lip.x),
+                  1e-12);
+    } else {
+      EXPECT_EQ(planner.plan().step_end_s, settings.gait.step_time_s);
+      EXPECT_EQ(planner.clamps(), 1);
+      EXPECT_EQ(planner.plan().u_x_m, settings.footstep.max_step_length_m);
+    }
+  }
 }
 
 }  // namespace

@@ -13,10 +13,10 @@ using robot::Side;
 
 GaitPhase SteppingGait(const GaitSettings& gait) {
   GaitPhase phase(gait);
-  EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s - kPeriod_s));
+  EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s - kPeriod_s, gait.step_time_s));
   EXPECT_EQ(phase.mode(), GaitMode::kStanding);
-  EXPECT_TRUE(phase.MaybeStartStepping(gait.stand_s));
-  EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s + 1.0));  // once
+  EXPECT_TRUE(phase.MaybeStartStepping(gait.stand_s, gait.step_time_s));
+  EXPECT_FALSE(phase.MaybeStartStepping(gait.stand_s + 1.0, gait.step_time_s));  // once
   return phase;
 }
 
@@ -46,7 +46,7 @@ TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
   EXPECT_TRUE(ended);
   EXPECT_GE(phase.phase(), gait.touchdown_min_phase);
   EXPECT_EQ(phase.late_touchdowns(), 0);
-  phase.SwitchStance();
+  phase.SwitchStance(gait.step_time_s);
   EXPECT_EQ(phase.stance(), Side::kRight);
   EXPECT_EQ(phase.steps(), 1);
   EXPECT_EQ(phase.time_in_step_s(), 0.0);
@@ -57,11 +57,49 @@ TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
 TEST(GaitPhaseTest, WithoutContactTheStepEndsLateAndIsCounted) {
   const GaitSettings gait;
   GaitPhase phase = SteppingGait(gait);
-  phase.SwitchStance();
+  phase.SwitchStance(gait.step_time_s);
   int ticks = 0;
   while (!phase.AdvanceStep(false, false, kPeriod_s)) ++ticks;
   EXPECT_NEAR(phase.phase(), gait.late_touchdown_phase, kPeriod_s / gait.step_time_s + 1e-9);
   EXPECT_EQ(phase.late_touchdowns(), 1);
+}
+
+TEST(GaitPhaseTest, EachStepHasItsOwnDurationAndAnAdaptedEndIsCounted) {
+  const GaitSettings gait;
+  GaitPhase phase = SteppingGait(gait);
+  phase.SwitchStance(0.25);  // a shorter nominal step (the speed schedule)
+  EXPECT_EQ(phase.nominal_step_time_s(), 0.25);
+  EXPECT_DOUBLE_EQ(phase.swing_duration_s(), 0.25);
+  EXPECT_DOUBLE_EQ(phase.TimeToTouchdown_s(), 0.25);
+  for (int i = 0; i < 100; ++i) ASSERT_FALSE(phase.AdvanceStep(false, false, kPeriod_s));
+  EXPECT_NEAR(phase.phase(), 0.1 / 0.25, 1e-12);
+  // Retimed to end at 0.2 s: phase, swing length and the contact window follow the new end.
+  phase.SetStepEnd(0.2);
+  EXPECT_NEAR(phase.phase(), 0.5, 1e-12);
+  EXPECT_DOUBLE_EQ(phase.swing_duration_s(), 0.2);
+  EXPECT_NEAR(phase.TimeToTouchdown_s(), 0.1, 1e-12);
+  int ticks = 0;
+  while (!phase.AdvanceStep(true, false, kPeriod_s)) ++ticks;
+  EXPECT_NEAR(phase.time_in_step_s(), gait.touchdown_min_phase * 0.2, kPeriod_s + 1e-9);
+  EXPECT_EQ(phase.retimed_steps(), 0);
+  phase.SwitchStance(gait.step_time_s);
+  EXPECT_EQ(phase.retimed_steps(), 1);
+  EXPECT_DOUBLE_EQ(phase.swing_duration_s(), gait.step_time_s);  // the next step is nominal
+  // A step that ends at its nominal end is not counted.
+  while (!phase.AdvanceStep(true, false, kPeriod_s)) ++ticks;
+  phase.SwitchStance(gait.step_time_s);
+  EXPECT_EQ(phase.retimed_steps(), 1);
+}
+
+TEST(GaitSettingsTest, TheNominalStepShortensWithSpeedDownToItsMinimum) {
+  GaitSettings gait;
+  EXPECT_EQ(gait.NominalStepTime_s(1.5), gait.step_time_s);  // no schedule: always T
+  gait.timing.shortening_s_per_mps = 0.05;
+  gait.timing.min_step_time_s = 0.24;
+  EXPECT_EQ(gait.NominalStepTime_s(0.0), gait.step_time_s);
+  EXPECT_NEAR(gait.NominalStepTime_s(1.0), gait.step_time_s - 0.05, 1e-15);
+  EXPECT_NEAR(gait.NominalStepTime_s(-1.0), gait.step_time_s - 0.05, 1e-15);  // backward too
+  EXPECT_EQ(gait.NominalStepTime_s(2.0), 0.24);
 }
 
 TEST(GaitPhaseTest, AStopEndsThreeStepsAfterTheCommandIsZero) {
@@ -71,7 +109,7 @@ TEST(GaitPhaseTest, AStopEndsThreeStepsAfterTheCommandIsZero) {
   for (int step = 0; step < 3; ++step) {
     phase.UpdateStopped(0.0, 0.0);
     EXPECT_FALSE(phase.stopped());
-    phase.SwitchStance();
+    phase.SwitchStance(gait.step_time_s);
   }
   phase.UpdateStopped(0.1, 0.0);  // still moving: not stopped
   EXPECT_FALSE(phase.stopped());
@@ -82,7 +120,7 @@ TEST(GaitPhaseTest, AStopEndsThreeStepsAfterTheCommandIsZero) {
 TEST(GaitPhaseTest, DampingIsNeverLeft) {
   GaitPhase phase(GaitSettings{});
   phase.EnterDamping();
-  EXPECT_FALSE(phase.MaybeStartStepping(100.0));
+  EXPECT_FALSE(phase.MaybeStartStepping(100.0, GaitSettings{}.step_time_s));
   EXPECT_EQ(phase.mode(), GaitMode::kDamping);
 }
 
@@ -91,11 +129,11 @@ TEST(GaitPhaseTest, AnEarlyContactEndsTheStepFromItsOwnWindowOn) {
   GroundSettings ground;
   ground.early_touchdown_min_phase = 0.6;
   GaitPhase phase(gait, ground);
-  ASSERT_TRUE(phase.MaybeStartStepping(gait.stand_s));
+  ASSERT_TRUE(phase.MaybeStartStepping(gait.stand_s, gait.step_time_s));
   // Finish the first (half) step on time, then a full step with contact above the plan.
   while (!phase.AdvanceStep(true, false, kPeriod_s)) {
   }
-  phase.SwitchStance();
+  phase.SwitchStance(gait.step_time_s);
   EXPECT_EQ(phase.early_touchdowns(), 0);
   while (phase.phase() + kPeriod_s / gait.step_time_s < ground.early_touchdown_min_phase - 1e-9) {
     ASSERT_FALSE(phase.AdvanceStep(true, true, kPeriod_s)) << phase.phase();

@@ -65,13 +65,16 @@ TEST(LipStateTest, ThePredictionIsTheLipPropagatedToTheEndOfTheStep) {
   const robot::Kinematics kinematics = StandingKinematics(0.2);
   const GaitSettings gait;
   LipStateEstimator lip(Model(), gait, VelocitySource::kAngularMomentum);
-  const LipPlaneStates& s = lip.Update(kinematics, Side::kLeft, 0.0, 0.12);
+  // 0.12 s into a nominal step: 0.18 s to its end.
+  const LipPlaneStates& s = lip.Update(kinematics, Side::kLeft, 0.0, gait.step_time_s - 0.12);
   const lip::LipParams params{gait.com_height_m, gait.step_time_s};
   EXPECT_EQ(s.x_pre, lip::PredictPreImpact(params, s.x, 0.12));
   EXPECT_EQ(s.y_pre, lip::PredictPreImpact(params, s.y, 0.12));
-  // At the end of the step the prediction is the state itself.
-  const LipPlaneStates& end = lip.Update(kinematics, Side::kLeft, 0.0, gait.step_time_s);
-  EXPECT_NEAR((end.x_pre - end.x).norm(), 0.0, 1e-12);
+  // At the end of the step (or past it) the prediction is the state itself.
+  for (const double to_end_s : {0.0, -0.05}) {
+    const LipPlaneStates& end = lip.Update(kinematics, Side::kLeft, 0.0, to_end_s);
+    EXPECT_NEAR((end.x_pre - end.x).norm(), 0.0, 1e-12);
+  }
 }
 
 }  // namespace
