@@ -57,8 +57,8 @@ world:                              # the simulated world's departures from the 
   measurement_fault: {t_s: 0, ticks: 0}  # invalid measurements from t_s on
 control_period_s: 0.001             # control tick: controller, IK and backend; [5e-04, 0.01]
 envelope:                           # command limits: clamped beyond, rate limited
-  max_forward_mps: 1                # largest vx; [0, 1.5]
-  max_backward_mps: 0.8             # largest -vx; [0, 1.5]
+  max_forward_mps: 1                # largest vx; [0, 2]
+  max_backward_mps: 0.9             # largest -vx; [0, 2]
   max_lateral_mps: 0.6              # largest |vy|; [0, 0.6]
   max_yaw_rate_radps: 1             # largest |yaw rate|; [0, 1]
   acceleration_mps2: 0.5            # rate limit on vx and vy; [0.01, 5]
@@ -77,6 +77,13 @@ gait:                               # step timing and geometry
   step_in_place_s: 2                # stepping in place before the command; [0, 30]
   turn_lookahead_steps: 0.5         # turning: steps planned in the heading of touchdown + this x T; [0, 2]
   arm_swing_rad_per_m: 2            # shoulder pitch against the same-side leg, per metre of swing-foot lead; [0, 5]
+  timing:                           # step duration: speed schedule and push adaptation
+    adapt: true                     # end a step early or late when its placement would be clamped; true | false
+    shortening_s_per_mps: 0.03      # nominal step time = gait.step_time_s - this x |vx|; [0, 0.2]
+    min_step_time_s: 0.2            # shortest step (nominal and adapted); [0.1, 0.6]
+    max_step_time_s: 0.4            # latest adapted end; [0.2, 1]
+    min_time_to_touchdown_s: 0.05   # an adapted end is at least this far from now; [0, 0.2]
+    step_length_margin_m: 0.25      # with adapt: a step longer than the nominal one + this is retimed; (0, 1]
 footstep:                           # footstep controller
   sagittal: {adapt: true}           # neural regulator on the sagittal plane
   frontal: {adapt: true}            # neural regulator on the frontal plane
@@ -112,7 +119,7 @@ ik:                                 # QP inverse kinematics: task weights and ga
   damping: 0.001                    # weight on |qdot_d|^2; [0, 1000000]
   max_qp_iterations: 200            # QP iteration limit; integer in [1, 100000]
 pd:                                 # joint reference and PD: kp [0, 5000] Nm/rad, kd [0, 500] Nm s/rad
-  reference_integration: previous_reference  # q_d integrates from; one of previous_reference | measured
+  reference_integration: previous_reference  # q_d integrates from; one of previous_reference | measured | measured_when_loaded
   max_reference_offset_rad: 0.5     # clamp on |q_d - q|; (0, 2]
   hip_roll: {kp: 500, kd: 100}
   hip_yaw: {kp: 600, kd: 30}
@@ -122,9 +129,23 @@ pd:                                 # joint reference and PD: kp [0, 5000] Nm/ra
   arm: {kp: 100, kd: 10}
   stance_kd_ramp_s: 0.015           # new stance leg's Kd ramps from 0; [0, 0.1]
   swing_feedforward: true           # inverse-dynamics torque on the swing leg; true | false
+  gravity_feedforward: false        # gravity (and with swing_feedforward the IK's acceleration) torque on every motor, through the loop closures; true | false
+  support_height_kp_per_s2: 0       # gravity feed-forward: CoM height stiffness through the ground force; [0, 1000]
+  support_height_kd_per_s: 0        # gravity feed-forward: CoM vertical damping through the ground force; [0, 100]
   feedforward_acceleration_filter_s: 0.01  # low-pass time constant of the desired joint acceleration; [0, 1]
   feedforward_scale: 1              # factor on the feed-forward torque; [0, 2]
   damping_mode_kd_Nms_per_rad: 20   # joint damping after a fall or a fault; [0, 500]
+ground:                             # blind walking on uneven ground: the fitted ground plane
+  adapt: false                      # fit the ground to the footholds (false: level at the stance foot); true | false
+  footholds: 4                      # footholds the ground plane is fitted to; integer in [2, 8]
+  min_spread_m: 0.04                # slope estimated along directions the footholds span this much (RMS); [0.005, 0.5]
+  max_slope_deg: 30                 # estimated slope bound; [0, 45]
+  height_filter_s: 0.1              # time constant of the CoM height after a step up or down; [0, 2]
+  foothold_delay_s: 0.04            # a foothold is the sole this long after touchdown; [0, 0.2]
+  early_contact_height_m: 0         # contact this far above the planned landing is an early touchdown (0: off); [0, 0.2]
+  early_touchdown_min_phase: 0.5    # earliest switch on an early touchdown, x T; [0.3, 1]
+  early_contact_confirm_s: 0.01     # an early contact counts once it has lasted this long; [0, 0.1]
+  late_descent_mps: 0.5             # swing foot descent after the planned touchdown without contact; [0, 2]
 estimator: onboard                  # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot
 estimation:                         # the onboard state estimator
   contact_on_load_fraction: 0.4     # contact starts above this vertical leg load, x weight; [0.01, 1]

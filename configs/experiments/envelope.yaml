@@ -7,8 +7,8 @@ sim:
   duration_s: 30
   seed: 1
 envelope:
-  max_forward_mps: 1.5
-  max_backward_mps: 1.5
+  max_forward_mps: 2.0
+  max_backward_mps: 2.0
   max_lateral_mps: 0.6
   max_yaw_rate_radps: 1.0
 command:

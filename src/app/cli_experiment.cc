@@ -79,7 +79,7 @@ const std::vector<Experiment>& Experiments() {
        {}},
       // Not a list of logged walks: hundreds of short ones, run by RunRobustness below.
       {"robustness",
-       "Push recovery at 0.3 m/s (torso impulses at random gait phases, sagittal +x/-x and "
+       "Push recovery at 0.5 m/s (torso impulses at random gait phases, sagittal +x/-x and "
        "lateral +y, survival rate per impulse level), model mismatch (payload, friction, sensor "
        "noise, actuation latency) and terrain (slopes, bumps) at 0.2 m/s for 30 s with the "
        "frontal regulator on and off.",

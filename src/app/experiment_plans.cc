@@ -25,7 +25,7 @@ std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
   };
   using Segment = config::CommandSegment;
   return {
-      {"forward", "vx > 0", Segment{0, 1, 0, 0}, Segment{}, range(0.2, 0.1, 14)},
+      {"forward", "vx > 0", Segment{0, 1, 0, 0}, Segment{}, range(0.2, 0.1, 15)},
       {"backward", "vx < 0", Segment{0, -1, 0, 0}, Segment{}, range(0.2, 0.1, 14)},
       {"left", "vy > 0", Segment{0, 0, 1, 0}, Segment{}, range(0.1, 0.1, 6)},
       {"right", "vy < 0", Segment{0, 0, -1, 0}, Segment{}, range(0.1, 0.1, 6)},
@@ -71,7 +71,7 @@ RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool qu
     plan.sweep.impulses_Ns = {5.0, 30.0};
     plan.sweep.trials = 1;
   } else {
-    plan.sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0};
+    plan.sweep.impulses_Ns = {5.0, 10.0, 15.0, 20.0, 25.0, 30.0, 35.0, 40.0};
     plan.sweep.trials = 20;
   }
   const control::WalkingSettings push_settings = plan.push_base;

@@ -41,7 +41,7 @@ void CommandSegment::Describe(Fields& f) {
   using S = CommandSegment;
   f.Flow();
   f.Number("t_s", &S::t_s, Closed(0.0, 3600.0), "start, in simulated time").Required();
-  f.Number("vx_mps", &S::vx_mps, Closed(-1.5, 1.5), "forward velocity");
+  f.Number("vx_mps", &S::vx_mps, Closed(-2.0, 2.0), "forward velocity");
   f.Number("vy_mps", &S::vy_mps, Closed(-0.6, 0.6), "lateral velocity, +y to the left");
   f.Number("yaw_rate_radps", &S::yaw_rate_radps, Closed(-1.0, 1.0), "turning rate");
 }
@@ -253,6 +253,10 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.gait.touchdown_min_phase = 0.85;
   // Arm swing is not tuned on Digit v3 yet (its shoulder frames differ from digit_like's).
   config.gait.arm_swing_rad_per_m = 0.0;
+  // Step-timing adaptation made Digit v3 drift 0.56 m in place and fall in the long walk
+  // (docs/step_timing.md): off until its gait is steadier; the speed schedule is not tried on it.
+  config.gait.timing.adapt = false;
+  config.gait.timing.shortening_s_per_mps = 0.0;
   // The estimator stays `onboard` (the WalkConfig default): its leg-load contact solves the
   // closed chains (springs and rod forces) on Digit v3 (docs/estimation.md).
   return config;

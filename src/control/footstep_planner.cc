@@ -105,7 +105,9 @@ void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
   Eigen::Vector2d x_pre = lip.x_pre;
   Eigen::Vector2d y_pre = lip.y_pre;
   if (gait_.timing.adapt) {
-    const lip::StepBounds bounds{footstep_.max_step_length_m, footstep_.min_step_width_m,
+    const double retimed_length_m =
+        std::abs(sagittal_law_.u_star_m) + gait_.timing.step_length_margin_m;
+    const lip::StepBounds bounds{std::min(retimed_length_m, footstep_.max_step_length_m),
                                  footstep_.max_step_width_m};
     lip::StepTimingProblem problem;
     problem.x_now = lip.x;
@@ -122,10 +124,12 @@ void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
     problem.phi_y_m = plan_.phi_y_m;
     plan_.step_end_s =
         lip::ChooseStepEnd(params_, sagittal_law_, frontal_law_, bounds, problem).end_s;
-    const Eigen::Matrix2d to_end =
-        lip::Propagator(params_, std::max(plan_.step_end_s - clock.time_in_step_s, 0.0));
-    x_pre = to_end * lip.x;
-    y_pre = to_end * lip.y;
+    if (plan_.step_end_s != clock.end_s) {  // else lip's prediction is already to that end
+      const Eigen::Matrix2d to_end =
+          lip::Propagator(params_, std::max(plan_.step_end_s - clock.time_in_step_s, 0.0));
+      x_pre = to_end * lip.x;
+      y_pre = to_end * lip.y;
+    }
   }
   const double u_x = sagittal_law_.Placement(x_pre, plan_.phi_x_m);
   const double u_y = frontal_law_.Placement(y_pre, lip_stance, plan_.phi_y_m);

@@ -21,16 +21,22 @@ using settings::Closed;
 using settings::OpenClosed;
 
 // Each step's duration: shorter at speed, and moved within a window when the footstep law would
-// otherwise ask for a step beyond its bounds (after a push). Both off by default.
+// otherwise ask for a step beyond its bounds (after a push). Both on by default, off on Digit v3
+// (docs/step_timing.md).
 struct StepTimingSettings {
-  bool adapt = false;
+  bool adapt = true;
   // A step's nominal duration, chosen at its start: gait.step_time_s - this x |applied vx|, not
-  // below min_step_time_s.
-  double shortening_s_per_mps = 0.0;
+  // below min_step_time_s. 0.03 walked 1.0 and -0.9 m/s from stepping in place on 4 seeds each
+  // (0: 0.9 and -0.6; 0.05 and 0.1 fell on some: docs/step_timing.md).
+  double shortening_s_per_mps = 0.03;
   double min_step_time_s = 0.2;
   double max_step_time_s = 0.4;  // with adapt: the latest end
   // With adapt: the end is never moved nearer than this to now (the swing must still get there).
   double min_time_to_touchdown_s = 0.05;
+  // With adapt: a step longer than the nominal |u*| + this is retimed, well before the reach clamp
+  // footstep.max_step_length_m (retimed only at that clamp, 20 N s forward pushes at 0.5 m/s
+  // survived 50 %, at 0.4 m 90 %; docs/terrain.md).
+  double step_length_margin_m = 0.25;
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -43,6 +49,8 @@ struct StepTimingSettings {
     f.Number("max_step_time_s", &S::max_step_time_s, Closed(0.2, 1.0), "latest adapted end");
     f.Number("min_time_to_touchdown_s", &S::min_time_to_touchdown_s, Closed(0.0, 0.2),
              "an adapted end is at least this far from now");
+    f.Number("step_length_margin_m", &S::step_length_margin_m, OpenClosed(0.0, 1.0),
+             "with adapt: a step longer than the nominal one + this is retimed");
     f.Invariant(
         "max_step_time_s", [](const S& s) { return s.max_step_time_s > s.min_step_time_s; },
         "must be larger than min_step_time_s");
@@ -177,7 +185,7 @@ struct GroundSettings {
 // walked 20 s, each ramped to at these rate limits.
 struct CommandEnvelope {
   double max_forward_mps = 1.0;
-  double max_backward_mps = 0.8;  // |vx| for vx < 0
+  double max_backward_mps = 0.9;  // |vx| for vx < 0 (walked on onboard with gait.timing)
   double max_lateral_mps = 0.6;   // |vy|
   double max_yaw_rate_radps = 1.0;
   double acceleration_mps2 = 0.5;  // rate limit on vx and vy
@@ -186,8 +194,8 @@ struct CommandEnvelope {
   template <class Fields>
   static void Describe(Fields& f) {
     using S = CommandEnvelope;
-    f.Number("max_forward_mps", &S::max_forward_mps, Closed(0.0, 1.5), "largest vx");
-    f.Number("max_backward_mps", &S::max_backward_mps, Closed(0.0, 1.5), "largest -vx");
+    f.Number("max_forward_mps", &S::max_forward_mps, Closed(0.0, 2.0), "largest vx");
+    f.Number("max_backward_mps", &S::max_backward_mps, Closed(0.0, 2.0), "largest -vx");
     f.Number("max_lateral_mps", &S::max_lateral_mps, Closed(0.0, 0.6), "largest |vy|");
     f.Number("max_yaw_rate_radps", &S::max_yaw_rate_radps, Closed(0.0, 1.0), "largest |yaw rate|");
     f.Number("acceleration_mps2", &S::acceleration_mps2, Closed(0.01, 5.0),

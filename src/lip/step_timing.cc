@@ -9,11 +9,7 @@ namespace {
 constexpr int kGridPoints = 17;
 constexpr int kBisections = 20;  // the window (< 1 s) to under 1 us
 
-double Excess(double value, double lo, double hi) {
-  if (value < lo) return lo - value;
-  if (value > hi) return value - hi;
-  return 0.0;
-}
+double Excess(double value, double hi) { return value > hi ? value - hi : 0.0; }
 
 }  // namespace
 
@@ -25,8 +21,8 @@ double PlacementViolation_m(const LipParams& params, const SagittalFootstepLaw& 
   const double u_y = frontal.Placement(m * problem.y_now, problem.stance, problem.phi_y_m);
   // The landing foot's side: +y (left) on a right stance.
   const double lateral_sign = problem.stance == Side::kRight ? 1.0 : -1.0;
-  const double violation = Excess(u_x, -bounds.max_length_m, bounds.max_length_m) +
-                           Excess(lateral_sign * u_y, bounds.min_width_m, bounds.max_width_m);
+  const double violation =
+      Excess(std::abs(u_x), bounds.max_length_m) + Excess(lateral_sign * u_y, bounds.max_width_m);
   return std::isfinite(violation) ? violation : INFINITY;
 }
 

@@ -13,10 +13,12 @@
 
 namespace lipwalk::lip {
 
+// The steps retiming keeps to: outward only. A step that would cross (narrower than the minimum
+// width) is not retimed: the CoM is then moving over the stance foot, and a shorter step only
+// brought the swing foot down beside it sooner (Digit v3 and digit_like at 1 m/s fell of it).
 struct StepBounds {
   double max_length_m;  // |u_x| <= this
-  double min_width_m;   // the landing foot at least this far to its side (no crossing)
-  double max_width_m;
+  double max_width_m;   // the landing foot at most this far to its side
 };
 
 struct StepTimingProblem {
@@ -36,7 +38,7 @@ struct StepTimingChoice {
   double violation_m = 0.0;  // |clamp| summed over both planes at that end (0: feasible)
 };
 
-// How far the placement at `end_s` is outside `bounds` (sum over the planes, metres).
+// How far the placement at `end_s` is beyond `bounds` (sum over the planes, metres).
 double PlacementViolation_m(const LipParams& params, const SagittalFootstepLaw& sagittal,
                             const FrontalFootstepLaw& frontal, const StepBounds& bounds,
                             const StepTimingProblem& problem, double end_s);

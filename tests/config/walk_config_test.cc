@@ -455,8 +455,8 @@ const BadInput kBadInputs[] = {
      "command:\n  - {t_s: 0}\n  - {vx_mps: 0.1}\n",
      {"bad.yaml:3:5: ", "command[1]: missing the key t_s"}},
     {"CommandOutOfRange",
-     "command:\n  - {t_s: 0, vx_mps: 2}\n",
-     {"command[0].vx_mps: 2 is out of range [-1.5, 1.5]"}},
+     "command:\n  - {t_s: 0, vx_mps: 2.5}\n",
+     {"command[0].vx_mps: 2.5 is out of range [-2, 2]"}},
     {"UnsortedCommand",
      "command:\n  - {t_s: 0}\n  - {t_s: 20, vx_mps: 0.1}\n  - {t_s: 10, vx_mps: 0.2}\n",
      {"bad.yaml:4:6: ", "command[2].t_s: the list must be sorted by t_s", "10 comes after 20"}},
@@ -579,8 +579,10 @@ TEST(ApplyOverride, SetsOneKey) {
 
 TEST(ApplyOverride, TheStepTimeMustLieInTheTimingWindowWhenTimingIsUsed) {
   WalkConfig c;
+  ApplyOverride(c, "gait.timing.adapt=false", "--set");
+  ApplyOverride(c, "gait.timing.shortening_s_per_mps=0", "--set");
   ApplyOverride(c, "gait.step_time_s=0.5", "--set");  // timing off: any step time
-  c = WalkConfig{};
+  ApplyOverride(c, "gait.step_time_s=0.3", "--set");
   ApplyOverride(c, "gait.timing.adapt=true", "--set");
   const WalkConfig before = c;
   EXPECT_EQ(ErrorOf([&] { ApplyOverride(c, "gait.step_time_s=0.5", "--set"); }),

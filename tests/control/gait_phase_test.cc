@@ -93,6 +93,7 @@ TEST(GaitPhaseTest, EachStepHasItsOwnDurationAndAnAdaptedEndIsCounted) {
 
 TEST(GaitSettingsTest, TheNominalStepShortensWithSpeedDownToItsMinimum) {
   GaitSettings gait;
+  gait.timing.shortening_s_per_mps = 0.0;
   EXPECT_EQ(gait.NominalStepTime_s(1.5), gait.step_time_s);  // no schedule: always T
   gait.timing.shortening_s_per_mps = 0.05;
   gait.timing.min_step_time_s = 0.24;

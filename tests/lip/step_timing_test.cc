@@ -13,7 +13,7 @@ namespace lipwalk::lip {
 namespace {
 
 const LipParams kParams{0.95, 0.3};
-const StepBounds kBounds{0.6, 0.08, 0.5};
+const StepBounds kBounds{0.6, 0.5};
 
 struct Laws {
   SagittalFootstepLaw sagittal;
@@ -77,6 +77,17 @@ TEST(StepTimingTest, APushForwardEndsTheStepAtTheNearestFeasibleEnd) {
   }
 }
 
+TEST(StepTimingTest, AStepThatWouldCrossIsNotRetimed) {
+  const Laws laws = LawsFor(0.5);
+  StepTimingProblem problem = PushedMidStep(0.5, 0.0);
+  problem.y_now.y() += 0.5;  // pushed toward the stance foot's side: the law asks for a crossing
+  const double lateral_sign = -1.0;  // the right foot lands on a left stance
+  const Eigen::Vector2d y_pre = Propagator(kParams, 0.15) * problem.y_now;
+  ASSERT_LT(lateral_sign * laws.frontal.Placement(y_pre, Side::kLeft), 0.0);
+  EXPECT_EQ(Violation(laws, problem, 0.3), 0.0);
+  EXPECT_EQ(ChooseStepEnd(kParams, laws.sagittal, laws.frontal, kBounds, problem).end_s, 0.3);
+}
+
 TEST(StepTimingTest, WithNoFeasibleEndTheLeastClampIsChosen) {
   const Laws laws = LawsFor(0.5);
   const StepTimingProblem problem = PushedMidStep(0.5, 4.0);
@@ -132,7 +143,7 @@ bool Recovers(double push_dv_mps, bool adapt) {
     const double u_x =
         std::clamp(laws.sagittal.Placement(x), -kBounds.max_length_m, kBounds.max_length_m);
     const double u_y = lateral_sign * std::clamp(lateral_sign * laws.frontal.Placement(y, stance),
-                                                 kBounds.min_width_m, kBounds.max_width_m);
+                                                 0.08, kBounds.max_width_m);
     if (step == 24) {
       return (x - laws.sagittal.x_star).norm() < 0.02 &&
              (y - laws.frontal.Target(stance)).norm() < 0.02;

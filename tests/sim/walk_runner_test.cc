@@ -211,13 +211,16 @@ TEST(WalkRunnerTest, SagittalAdaptationReducesTheSteadySpeedError) {
 // within 0.05 m/s of the command, and the yaw rate within 10 %. On the onboard estimator (the
 // default) except 1.0 m/s forward, on the true state: straight from stepping in place to 1.0 m/s
 // the onboard walk falls at 7.6 s (the acceptance's ramp, 20 s at 0.5 m/s first, walks it;
-// docs/estimation.md, "Limits").
+// docs/estimation.md, "Limits"). At 1.0 m/s the heading wobbles slowly (0.1-0.28 rad, a period
+// of about 16 s, on both step-time schedules: docs/step_timing.md), so a 6 s mean of its rate is
+// held to 0.05 rad/s there.
 struct EnvelopeCase {
   const char* name;
   double vx_mps;
   double vy_mps;
   double yaw_rate_radps;
   estimation::EstimatorKind estimator = estimation::EstimatorKind::kOnboard;
+  double yaw_rate_tolerance_radps = 0.02;
 };
 
 class EnvelopeTest : public ::testing::TestWithParam<EnvelopeCase> {};
@@ -236,19 +239,21 @@ TEST_P(EnvelopeTest, WalksTheCommand) {
   EXPECT_NEAR(walking.mean_vx_mps, c.vx_mps, 0.05);
   EXPECT_NEAR(walking.mean_vy_mps, c.vy_mps, 0.05);
   EXPECT_NEAR(walking.mean_yaw_rate_radps, c.yaw_rate_radps,
-              std::max(0.02, 0.1 * std::abs(c.yaw_rate_radps)));
+              std::max(c.yaw_rate_tolerance_radps, 0.1 * std::abs(c.yaw_rate_radps)));
   EXPECT_EQ(summary.counters.command_clamps, 0);
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    Commands, EnvelopeTest,
-    ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0, estimation::EstimatorKind::kTruth},
-                      EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
-                      EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
-                      EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
-                      EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
-                      EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
-    [](const ::testing::TestParamInfo<EnvelopeCase>& info) { return info.param.name; });
+INSTANTIATE_TEST_SUITE_P(Commands, EnvelopeTest,
+                         ::testing::Values(EnvelopeCase{"Forward1mps", 1.0, 0.0, 0.0,
+                                                        estimation::EstimatorKind::kTruth, 0.05},
+                                           EnvelopeCase{"BackwardHalf", -0.5, 0.0, 0.0},
+                                           EnvelopeCase{"Left0p3", 0.0, 0.3, 0.0},
+                                           EnvelopeCase{"Right0p3", 0.0, -0.3, 0.0},
+                                           EnvelopeCase{"TurnInPlace", 0.0, 0.0, -0.8},
+                                           EnvelopeCase{"TurnWhileWalking", 0.5, 0.0, 0.6}),
+                         [](const ::testing::TestParamInfo<EnvelopeCase>& info) {
+                           return info.param.name;
+                         });
 
 }  // namespace
 }  // namespace lipwalk::sim
