@@ -35,7 +35,7 @@ struct StepTimingSettings {
   double min_time_to_touchdown_s = 0.05;
   // With adapt: a step longer than the nominal |u*| + this is retimed, well before the reach clamp
   // footstep.max_step_length_m (retimed only at that clamp, 20 N s forward pushes at 0.5 m/s
-  // survived 50 %, at 0.4 m 90 %; docs/terrain.md).
+  // survived 50 %, at 0.4 m 90 %; docs/step_timing.md).
   double step_length_margin_m = 0.25;
 
   template <class Fields>

@@ -15,7 +15,7 @@ namespace lipwalk::lip {
 
 // The steps retiming keeps to: outward only. A step that would cross (narrower than the minimum
 // width) is not retimed: the CoM is then moving over the stance foot, and a shorter step only
-// brought the swing foot down beside it sooner (Digit v3 and digit_like at 1 m/s fell of it).
+// brought the swing foot down beside it sooner (Digit v3, and digit_like at 1 m/s, fell).
 struct StepBounds {
   double max_length_m;  // |u_x| <= this
   double max_width_m;   // the landing foot at most this far to its side
