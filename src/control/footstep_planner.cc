@@ -126,7 +126,7 @@ void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
         lip::ChooseStepEnd(params_, sagittal_law_, frontal_law_, bounds, problem).end_s;
     if (plan_.step_end_s != clock.end_s) {  // else lip's prediction is already to that end
       const Eigen::Matrix2d to_end =
-          lip::Propagator(params_, std::max(plan_.step_end_s - clock.time_in_step_s, 0.0));
+          lip::PropagatorToStepEnd(params_, plan_.step_end_s - clock.time_in_step_s);
       x_pre = to_end * lip.x;
       y_pre = to_end * lip.y;
     }

@@ -59,7 +59,6 @@ class FootstepPlanner {
   const Eigen::Vector2d& last_error_x() const { return last_error_x_; }
   const Eigen::Vector2d& last_error_y() const { return last_error_y_; }
   int clamps() const { return clamps_; }
-  const lip::LipParams& params() const { return params_; }
 
  private:
   struct PlaneRegulator {

@@ -1,9 +1,8 @@
 #include "control/lip_state.h"
 
 #include <Eigen/Geometry>
-#include <algorithm>
 
-#include "lip/lip_model.h"
+#include "lip/footstep_controller.h"
 
 namespace lipwalk::control {
 
@@ -35,7 +34,7 @@ const LipPlaneStates& LipStateEstimator::Update(const robot::Kinematics& kinemat
   const Eigen::Vector2d velocity = states_.R_WH.transpose() * Velocity_W(kinematics, stance_W);
   states_.x = Eigen::Vector2d(com_rel.x(), velocity.x());
   states_.y = Eigen::Vector2d(com_rel.y(), velocity.y());
-  const Eigen::Matrix2d to_end = lip::Propagator(params_, std::max(time_to_step_end_s, 0.0));
+  const Eigen::Matrix2d to_end = lip::PropagatorToStepEnd(params_, time_to_step_end_s);
   states_.x_pre = to_end * states_.x;
   states_.y_pre = to_end * states_.y;
   return states_;

@@ -4,10 +4,13 @@
 
 namespace lipwalk::lip {
 
+Eigen::Matrix2d PropagatorToStepEnd(const LipParams& params, double time_to_end_s) {
+  return Propagator(params, std::max(time_to_end_s, 0.0));
+}
+
 Eigen::Vector2d PredictPreImpact(const LipParams& params, const Eigen::Vector2d& x_now,
                                  double t_into_step_s) {
-  const double remaining_s = std::max(params.step_time_s - t_into_step_s, 0.0);
-  return Propagator(params, remaining_s) * x_now;
+  return PropagatorToStepEnd(params, params.step_time_s - t_into_step_s) * x_now;
 }
 
 SagittalFootstepLaw SagittalFootstepLaw::Make(const LipParams& params, double vd_x_mps) {

@@ -11,6 +11,10 @@
 
 namespace lipwalk::lip {
 
+// M(max(time_to_end_s, 0)): from now to the step's end; an end already passed (a late touchdown)
+// maps the state to itself.
+Eigen::Matrix2d PropagatorToStepEnd(const LipParams& params, double time_to_end_s);
+
 // x_pre = M(T - t) x(t): the state at the end of the step if the LIP runs undisturbed from now.
 // t_into_step_s beyond T clamps to T - t = 0 (a late touchdown: the current state is the best
 // guess of the pre-impact one, and propagating backwards would be meaningless).

@@ -16,7 +16,7 @@ double Excess(double value, double hi) { return value > hi ? value - hi : 0.0; }
 double PlacementViolation_m(const LipParams& params, const SagittalFootstepLaw& sagittal,
                             const FrontalFootstepLaw& frontal, const StepBounds& bounds,
                             const StepTimingProblem& problem, double end_s) {
-  const Eigen::Matrix2d m = Propagator(params, std::max(end_s - problem.time_in_step_s, 0.0));
+  const Eigen::Matrix2d m = PropagatorToStepEnd(params, end_s - problem.time_in_step_s);
   const double u_x = sagittal.Placement(m * problem.x_now, problem.phi_x_m);
   const double u_y = frontal.Placement(m * problem.y_now, problem.stance, problem.phi_y_m);
   // The landing foot's side: +y (left) on a right stance.
