@@ -2,11 +2,11 @@
 
 #include <Eigen/LU>
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
 #include <string>
-#include <vector>
 
 #include "common/error.h"
 #include "lip/range_check.h"
@@ -59,16 +59,27 @@ struct Mode {
   Eigen::Vector2d w;
 };
 
+// At most two modes, held in place: the LQR gain is remade in the control tick when the step time
+// changes (the speed schedule), which must not allocate.
+struct Modes {
+  std::array<Mode, 2> items{};
+  int count = 0;
+  const Mode* begin() const { return items.data(); }
+  const Mode* end() const { return items.data() + count; }
+  bool empty() const { return count == 0; }
+  void push_back(const Mode& mode) { items[count++] = mode; }
+};
+
 // Two real modes, or none for a complex pair (a single nonzero input reaches a complex pair in the
 // plane: there is no real invariant line for B to lie in). With A = mu I, the mode with w
 // orthogonal to B is unreachable whatever B.
-std::vector<Mode> RealModes(const StepToStep& map) {
+Modes RealModes(const StepToStep& map) {
   const Eigen::Matrix2d& a = map.A;
   const double half_trace = a.trace() / 2.0;
   const double discriminant = half_trace * half_trace - a.determinant();
   if (discriminant < 0.0) return {};
   const double b_norm = map.B.norm();
-  std::vector<Mode> modes;
+  Modes modes;
   for (const double mu :
        {half_trace + std::sqrt(discriminant), half_trace - std::sqrt(discriminant)}) {
     const Eigen::Vector2d from_col0(a(1, 0), mu - a(0, 0));
@@ -99,7 +110,7 @@ bool IsControllable(const StepToStep& map) {
 void RequireStabilizable(const StepToStep& map) {
   if (IsControllable(map)) return;
   double worst = 0.0;
-  const std::vector<Mode> modes = RealModes(map);
+  const Modes modes = RealModes(map);
   if (modes.empty()) {
     worst = SpectralRadius(map.A);  // B = 0 with a complex pair
   } else {

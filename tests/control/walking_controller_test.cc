@@ -107,24 +107,35 @@ TEST(WalkingControllerTest, StandsThenStepsOnTheMeasurementsClock) {
 }
 
 TEST(WalkingControllerTest, ATickAllocatesNothingOnTheHeap) {
-  std::mt19937_64 rng(7);
-  const WalkingSettings settings = Onboard();
-  WalkingController controller(Model(), settings, rng);
-  Measurement m = StandingMeasurement();
-  // Standing and stepping ticks (the feet report contact: steps end at touchdown_min_phase).
-  for (int tick = 0; tick < 20; ++tick) {
-    m.time_s = tick * 0.001;
-    controller.Step(m, WalkCommand{0.2, 0.0, 0.1});
+  // Both gain kinds: with the speed schedule the step time changes while the command ramps, and
+  // the gains (an LQR solve for lqr) are remade in the tick at the next step's start.
+  for (const lip::StepGainKind kind : {lip::StepGainKind::kDeadbeat, lip::StepGainKind::kLqr}) {
+    SCOPED_TRACE(kind == lip::StepGainKind::kLqr ? "lqr" : "deadbeat");
+    std::mt19937_64 rng(7);
+    WalkingSettings settings = Onboard();
+    settings.footstep.sagittal_gain = kind;
+    settings.footstep.frontal_gain = kind;
+    ASSERT_GT(settings.gait.timing.shortening_s_per_mps, 0.0);
+    WalkingController controller(Model(), settings, rng);
+    Measurement m = StandingMeasurement();
+    // Standing and stepping ticks (the feet report contact: steps end at touchdown_min_phase).
+    for (int tick = 0; tick < 20; ++tick) {
+      m.time_s = tick * 0.001;
+      controller.Step(m, WalkCommand{0.2, 0.0, 0.1});
+    }
+    const long before = HeapAllocations();
+    const int ticks = static_cast<int>(
+        std::lround((settings.gait.stand_s + settings.gait.step_in_place_s + 1.0) / 0.001));
+    for (int tick = 20; tick < ticks; ++tick) {
+      m.time_s = tick * 0.001;
+      controller.Step(m, WalkCommand{0.2, 0.0, 0.1});
+    }
+    EXPECT_EQ(controller.telemetry().mode, GaitMode::kStepping);
+    EXPECT_GT(controller.telemetry().steps, 0);
+    // The applied command ramped while stepping: the nominal step time (and the gains) changed.
+    EXPECT_GT(controller.telemetry().command_applied.vx_mps, 0.1);
+    EXPECT_EQ(HeapAllocations() - before, 0);
   }
-  const long before = HeapAllocations();
-  const int ticks = static_cast<int>(std::lround((settings.gait.stand_s + 1.0) / 0.001));
-  for (int tick = 20; tick < ticks; ++tick) {
-    m.time_s = tick * 0.001;
-    controller.Step(m, WalkCommand{0.2, 0.0, 0.1});
-  }
-  EXPECT_EQ(controller.telemetry().mode, GaitMode::kStepping);
-  EXPECT_GT(controller.telemetry().steps, 0);
-  EXPECT_EQ(HeapAllocations() - before, 0);
 }
 
 }  // namespace
