@@ -196,6 +196,10 @@ TEST_F(LlapiRobotTest, ClosedLoopRunsTheControllerThroughTheApiWithoutFalling) {
   HardwareOptions options;
   options.duration_s = 3.0;
   options.out = stderr;
+  // What this checks is the loop through the API, not the wall clock: on a shared 2-core machine
+  // under AddressSanitizer one tick took 47.6 ms and the 25 ms bound ended the run at tick 1108
+  // (the slow-tick fault has its own test below).
+  options.max_tick_s = 1.0;
   const HardwareReport report = RunHardware(HardwareConfig(), options);
   const long end_ticks = std::lround(options.end_damping_s / 0.001);
   EXPECT_EQ(report.fault, FaultCause::kEndOfRun);  // no watchdog fault
@@ -224,6 +228,22 @@ TEST_F(LlapiRobotTest, ClosedLoopRunsTheControllerThroughTheApiWithoutFalling) {
   std::printf("closed loop 3 s: overruns %ld, max tick %.3f ms, mean tick %.3f ms\n",
               report.loop.overruns, 1e3 * report.loop.max_tick_s,
               1e3 * report.loop.total_tick_s / report.loop.ticks);
+}
+
+TEST_F(LlapiRobotTest, ATickOverItsBoundIsASlowTickFaultAndEndsInDamping) {
+  HardwareOptions options;
+  options.duration_s = 1.0;
+  options.out = stderr;
+  options.max_tick_s = 1e-9;  // every tick's work is longer than this
+  const HardwareReport report = RunHardware(HardwareConfig(), options);
+  EXPECT_EQ(report.fault, FaultCause::kSlowTick);
+  EXPECT_EQ(report.fault_tick, 0);
+  EXPECT_GE(report.slow_ticks, 1);
+  const long end_ticks = std::lround(options.end_damping_s / 0.001);
+  EXPECT_EQ(report.ticks, end_ticks);  // stopped after the fault, end_damping_s in damping
+  const llapi_command_t& last = standin::LastCommand();
+  EXPECT_EQ(last.fallback_opmode, static_cast<int>(OpMode::kDamping));
+  for (int i = 0; i < kLlapiMotorCount; ++i) EXPECT_EQ(last.motors[i].torque, 0.0);
 }
 
 // A fault injected after tick `at` (through the run's hook) and what the run did with it.
