@@ -11,9 +11,8 @@ fuzz_seconds=${LIPWALK_FUZZ_SECONDS:-60}
 
 # No Python module here: an ASan-built extension cannot be loaded into Debian's python3, and the
 # Python tests are not among these targets (the Release suite runs them).
-# -O1 -g1 (line tables, enough for the sanitizers' file:line reports): the build is most of CI's
-# time, and at -O2 -g it took 21.8 of CI's 33.4 minutes on 2 cores (a heavy test file compiles in
-# 9.5 s at -O1 -g1 against 18.0 s).
+# -O1 -g1: this build is most of CI's time and -O2 -g about doubles it; line tables are enough for
+# the sanitizers' file:line reports.
 cmake -S "$here" -B "$build_dir" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="-O1 -g1 -DNDEBUG" -DLIPWALK_SANITIZE=ON \
   -DLIPWALK_BUILD_BENCHMARKS=OFF -DLIPWALK_PYTHON=OFF >/dev/null

@@ -196,9 +196,8 @@ TEST_F(LlapiRobotTest, ClosedLoopRunsTheControllerThroughTheApiWithoutFalling) {
   HardwareOptions options;
   options.duration_s = 3.0;
   options.out = stderr;
-  // What this checks is the loop through the API, not the wall clock: on a shared 2-core machine
-  // under AddressSanitizer one tick took 47.6 ms and the 25 ms bound ended the run at tick 1108
-  // (the slow-tick fault has its own test below).
+  // This checks the loop through the API, not the wall clock: under AddressSanitizer on a shared
+  // machine a tick can exceed the 25 ms bound (the slow-tick fault has its own test below).
   options.max_tick_s = 1.0;
   const HardwareReport report = RunHardware(HardwareConfig(), options);
   const long end_ticks = std::lround(options.end_damping_s / 0.001);
