@@ -69,8 +69,8 @@ gait:                               # step timing and geometry
   com_height_m: 0.95                # LIP height z0; [0.6, 1.1]
   swing_clearance_m: 0.09           # swing apex above the higher of lift-off and landing; [0.02, 0.25]
   landing_depth_m: 0.003            # swing target below the stance foot; [0, 0.03]
-  touchdown_min_phase: 0.95         # earliest switch on contact, x T; [0.3, 1]
-  late_touchdown_phase: 1.3         # switch anyway, x T; [1, 2]
+  touchdown_min_phase: 0.95         # earliest switch on contact, x the swing's duration (T); [0.3, 1]
+  late_touchdown_phase: 1.3         # switch anyway, x the swing's duration (T); [1, 2]
   swing_target_freeze_phase: 0.85   # the landing point stops moving, x T; [0.3, 1]
   swing_horizontal_finish_phase: 0.85  # swing foot's horizontal motion done at, x T; [0.5, 1]
   stand_s: 1                        # balance before stepping; [0, 10]
@@ -128,6 +128,7 @@ pd:                                 # joint reference and PD: kp [0, 5000] Nm/ra
   ankle: {kp: 200, kd: 5}           # swing ankle; the stance ankle gets no torque
   arm: {kp: 100, kd: 10}
   stance_kd_ramp_s: 0.015           # new stance leg's Kd ramps from 0; [0, 0.1]
+  stance_knee_kd_scale: 1           # factor on the knee's Kd while its leg stands; [0, 1]
   swing_feedforward: true           # inverse-dynamics torque on the swing leg; true | false
   gravity_feedforward: false        # gravity (and with swing_feedforward the IK's acceleration) torque on every motor, through the loop closures; true | false
   support_height_kp_per_s2: 0       # gravity feed-forward: CoM height stiffness through the ground force; [0, 1000]
@@ -143,7 +144,7 @@ ground:                             # blind walking on uneven ground: the fitted
   height_filter_s: 0.1              # time constant of the CoM height after a step up or down; [0, 2]
   foothold_delay_s: 0.04            # a foothold is the sole this long after touchdown; [0, 0.2]
   early_contact_height_m: 0         # contact this far above the planned landing is an early touchdown (0: off); [0, 0.2]
-  early_touchdown_min_phase: 0.5    # earliest switch on an early touchdown, x T; [0.3, 1]
+  early_touchdown_min_phase: 0.5    # earliest switch on an early touchdown, x the swing's duration (T); [0.3, 1]
   early_contact_confirm_s: 0.01     # an early contact counts once it has lasted this long; [0, 0.1]
   late_descent_mps: 0.5             # swing foot descent after the planned touchdown without contact; [0, 2]
 estimator: onboard                  # what the controller walks on: truth (simulator), onboard, robot (its own estimate); one of truth | onboard | robot

@@ -227,7 +227,8 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // Digit v3 (docs/digit_v3.md, "Walking"): the stiff joint gains its compliant legs need, the
   // toe motors for the swing foot.
   config.pd.hip_roll = {600, 60};
-  config.pd.hip_yaw = {300, 20};
+  // A stiff yaw damper: the stance foot turned on the ground under a chattering hip yaw (kd 20).
+  config.pd.hip_yaw = {300, 60};
   config.pd.hip_pitch = {600, 60};
   // Kd bounded by the feedback's delay (1 tick of latency plus differentiated encoder rates,
   // about 2.5 ms): Kd over the reflected rotor inertia (armature) above ~1 / 2 ms rings at the
@@ -247,6 +248,10 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // The loaded leg's reference follows the measurement (no wind-up against the ground through
   // the springs), the swing leg tracks its path.
   config.pd.reference_integration = control::ReferenceIntegration::kMeasuredWhenLoaded;
+  // The stance knee drives the shin spring: its full Kd ties it to the IK's rigid-leg rate and
+  // the body bounces on the spring (flight 10 % of the time at 0.5 m/s); a weak one leaves the
+  // height to the feed-forward's support force.
+  config.pd.stance_knee_kd_scale = 0.3;
   // Nearly as tall as the stand (CoM 0.952 m): a bent knee saturates (231 N m) in stance.
   config.gait.com_height_m = 0.97;
   config.gait.swing_clearance_m = 0.07;
@@ -258,7 +263,11 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.gait.timing.adapt = false;
   config.gait.timing.shortening_s_per_mps = 0.0;
   // The estimator stays `onboard` (the WalkConfig default): its leg-load contact solves the
-  // closed chains (springs and rod forces) on Digit v3 (docs/estimation.md).
+  // closed chains (springs and rod forces) on Digit v3 (docs/estimation.md). A landing foot
+  // often carries a quarter of the weight until the old one lifts: at 0.4 the step ran to its
+  // late switch.
+  config.estimation.contact_on_load_fraction = 0.25;
+  config.estimation.contact_off_load_fraction = 0.15;
   return config;
 }
 

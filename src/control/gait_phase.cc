@@ -20,7 +20,7 @@ bool GaitPhase::MaybeStartStepping(double time_since_start_s, double nominal_ste
 bool GaitPhase::AdvanceStep(bool swing_foot_contact, bool early_contact, double dt_s) {
   time_in_step_s_ += dt_s;
   time_since_touchdown_s_ += dt_s;
-  const double phase_now = phase();
+  const double phase_now = swing_phase();
   const bool on_time = swing_foot_contact && phase_now >= gait_.touchdown_min_phase;
   const bool early = swing_foot_contact && early_contact && phase_now >= early_touchdown_min_phase_;
   const bool ends = on_time || early || phase_now >= gait_.late_touchdown_phase;

@@ -32,6 +32,7 @@ JointOutput::JointOutput(const robot::RobotModel& model, const PdSettings& pd,
       actuators_[a].gains = LegGains(pd, j);
       actuators_[a].leg = s;
       actuators_[a].ankle = j == robot::kFootMotorA || j == robot::kFootMotorB;
+      actuators_[a].knee = j == robot::kKnee;
     }
     ankles_[s] = {model.leg(side, robot::kFootMotorA).actuator_id,
                   model.leg(side, robot::kFootMotorB).actuator_id};
@@ -87,7 +88,7 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
       continue;
     }
     double kd = actuator.gains.kd_Nms_per_rad;
-    if (on_stance_leg) kd *= kd_ramp;
+    if (on_stance_leg) kd *= actuator.knee ? kd_ramp * pd_.stance_knee_kd_scale : kd_ramp;
     const int dof = actuator.joint.dof_address;
     const double feedforward = feedforward_Nm(dof);
     const double tau = actuator.gains.kp_Nm_per_rad * (reference_rad_(a) - q_rad(a)) +

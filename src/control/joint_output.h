@@ -44,6 +44,7 @@ class JointOutput {
     JointGains gains;
     int leg = -1;  // 0 left, 1 right, -1 not a leg joint
     bool ankle = false;
+    bool knee = false;
   };
 
   PdSettings pd_;

@@ -101,9 +101,9 @@ struct GaitSettings {
     f.Number("landing_depth_m", &S::landing_depth_m, Closed(0.0, 0.03),
              "swing target below the stance foot");
     f.Number("touchdown_min_phase", &S::touchdown_min_phase, Closed(0.3, 1.0),
-             "earliest switch on contact, x T");
+             "earliest switch on contact, x the swing's duration (T)");
     f.Number("late_touchdown_phase", &S::late_touchdown_phase, Closed(1.0, 2.0),
-             "switch anyway, x T");
+             "switch anyway, x the swing's duration (T)");
     f.Number("swing_target_freeze_phase", &S::swing_target_freeze_phase, Closed(0.3, 1.0),
              "the landing point stops moving, x T");
     f.Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase, Closed(0.5, 1.0),
@@ -171,7 +171,7 @@ struct GroundSettings {
     f.Number("early_contact_height_m", &S::early_contact_height_m, Closed(0.0, 0.2),
              "contact this far above the planned landing is an early touchdown (0: off)");
     f.Number("early_touchdown_min_phase", &S::early_touchdown_min_phase, Closed(0.3, 1.0),
-             "earliest switch on an early touchdown, x T");
+             "earliest switch on an early touchdown, x the swing's duration (T)");
     f.Number("early_contact_confirm_s", &S::early_contact_confirm_s, Closed(0.0, 0.1),
              "an early contact counts once it has lasted this long");
     f.Number("late_descent_mps", &S::late_descent_mps, Closed(0.0, 2.0),
@@ -315,6 +315,10 @@ struct PdSettings {
   JointGains ankle{200, 5};  // swing ankle; the stance ankle gets zero torque
   JointGains arm{100, 10};
   double stance_kd_ramp_s = 0.015;  // Kd right after touchdown would kick the new stance leg
+  // Factor on the knee's Kd while its leg stands. Behind a series spring (Digit v3's shin) a
+  // stiff motor-side damper holds the knee to the IK's rigid-leg rate, and the body bounces on
+  // the spring; with a weak one the stance knee is nearly torque driven (the feed-forward).
+  double stance_knee_kd_scale = 1.0;
   // Swing leg feed-forward: the inverse-dynamics rows of the swing leg for the low-passed rate of
   // change of the IK's qdot_d; without it the PD lags 4-5 cm at the foot.
   bool swing_feedforward = true;
@@ -345,6 +349,8 @@ struct PdSettings {
     f.Section("arm", &S::arm, "");
     f.Number("stance_kd_ramp_s", &S::stance_kd_ramp_s, Closed(0.0, 0.1),
              "new stance leg's Kd ramps from 0");
+    f.Number("stance_knee_kd_scale", &S::stance_knee_kd_scale, Closed(0.0, 1.0),
+             "factor on the knee's Kd while its leg stands");
     f.Flag("swing_feedforward", &S::swing_feedforward, "inverse-dynamics torque on the swing leg");
     f.Flag("gravity_feedforward", &S::gravity_feedforward,
            "gravity (and with swing_feedforward the IK's acceleration) torque on every motor, "

@@ -35,16 +35,17 @@ TEST(GaitPhaseTest, SteppingStartsHalfWayThroughALeftStance) {
 TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
   const GaitSettings gait;
   GaitPhase phase = SteppingGait(gait);
-  // A contact before touchdown_min_phase does not end the step.
+  // A contact before touchdown_min_phase of the swing does not end the step.
+  const double swing_tick = kPeriod_s / phase.swing_duration_s();
   int ticks = 0;
-  while (phase.phase() + kPeriod_s / gait.step_time_s < gait.touchdown_min_phase - 1e-9) {
-    ASSERT_FALSE(phase.AdvanceStep(true, false, kPeriod_s)) << phase.phase();
+  while (phase.swing_phase() + swing_tick < gait.touchdown_min_phase - 1e-9) {
+    ASSERT_FALSE(phase.AdvanceStep(true, false, kPeriod_s)) << phase.swing_phase();
     ++ticks;
   }
   bool ended = false;
   for (int i = 0; i < 5 && !ended; ++i) ended = phase.AdvanceStep(true, false, kPeriod_s);
   EXPECT_TRUE(ended);
-  EXPECT_GE(phase.phase(), gait.touchdown_min_phase);
+  EXPECT_GE(phase.swing_phase(), gait.touchdown_min_phase);
   EXPECT_EQ(phase.late_touchdowns(), 0);
   phase.SwitchStance(gait.step_time_s);
   EXPECT_EQ(phase.stance(), Side::kRight);
@@ -52,6 +53,27 @@ TEST(GaitPhaseTest, ContactSwitchesOnlyInsideTheTouchdownWindow) {
   EXPECT_EQ(phase.time_in_step_s(), 0.0);
   EXPECT_EQ(phase.time_since_touchdown_s(), 0.0);
   EXPECT_DOUBLE_EQ(phase.swing_duration_s(), gait.step_time_s);
+}
+
+// The first swing is half a step long (stepping starts mid-stance): its touchdown window opens
+// at touchdown_min_phase of that swing. On the step's own clock it would open with the foot still
+// high (0.85 of the step is 0.7 of the first swing): a noisy contact estimate then ended Digit
+// v3's first step with the new stance foot 5 cm in the air.
+TEST(GaitPhaseTest, TheFirstSwingsTouchdownWindowIsJudgedOnThatSwing) {
+  GaitSettings gait;
+  gait.touchdown_min_phase = 0.85;
+  GaitPhase phase = SteppingGait(gait);
+  const double window_open_s = gait.touchdown_min_phase * phase.swing_duration_s();
+  double swing_s = 0.0;
+  while (swing_s + 1.5 * kPeriod_s < window_open_s) {
+    ASSERT_FALSE(phase.AdvanceStep(true, false, kPeriod_s)) << swing_s;
+    swing_s += kPeriod_s;
+  }
+  EXPECT_GT(phase.phase(), gait.touchdown_min_phase);  // the step's clock is past it already
+  bool ended = false;
+  for (int i = 0; i < 3 && !ended; ++i) ended = phase.AdvanceStep(true, false, kPeriod_s);
+  EXPECT_TRUE(ended);
+  EXPECT_NEAR(phase.swing_time_s(), window_open_s, 1.5 * kPeriod_s);
 }
 
 TEST(GaitPhaseTest, WithoutContactTheStepEndsLateAndIsCounted) {

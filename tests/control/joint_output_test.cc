@@ -68,6 +68,35 @@ TEST(JointOutputTest, TheNewStanceLegsKdRampsInAfterTouchdown) {
               -f.pd.knee.kd_Nms_per_rad * f.qdot(swing_knee), 1e-12);
 }
 
+// The stance knee's Kd is scaled (Digit v3's series shin spring), the stance hip's and the swing
+// knee's are not.
+TEST(JointOutputTest, TheStanceKneesKdIsScaledAndNothingElse) {
+  PdSettings pd;
+  pd.stance_knee_kd_scale = 0.3;
+  JointOutput output(Model(), pd, kPeriod_s);
+  const JointVector q = testing::StandingMeasurement().joint_position_rad;
+  output.Reset(q);
+  const JointVector qdot = JointVector::Constant(0.3);
+  const Eigen::VectorXd qvel_desired = Eigen::VectorXd::Zero(Model().nv());
+  const Eigen::VectorXd feedforward = Eigen::VectorXd::Zero(Model().nv());
+  for (Side stance : {Side::kLeft, Side::kRight}) {
+    const TorqueCommand& torque =
+        output.Torques(qvel_desired, q, qdot, feedforward, true, stance, 1.0);
+    auto tau = [&](Side side, robot::LegJoint joint) {
+      return torque.torque_Nm(Model().leg(side, joint).actuator_id);
+    };
+    const double knee_kd = pd.knee.kd_Nms_per_rad;
+    EXPECT_NEAR(tau(stance, robot::kKnee), -0.3 * knee_kd * 0.3, 1e-12);
+    EXPECT_NEAR(tau(robot::Other(stance), robot::kKnee), -knee_kd * 0.3, 1e-12);
+    EXPECT_NEAR(tau(stance, robot::kHipPitch), -pd.hip_pitch.kd_Nms_per_rad * 0.3, 1e-12);
+  }
+  // Standing: both knees get their whole Kd.
+  const TorqueCommand& standing =
+      output.Torques(qvel_desired, q, qdot, feedforward, false, Side::kLeft, 1.0);
+  EXPECT_NEAR(standing.torque_Nm(Model().leg(Side::kLeft, robot::kKnee).actuator_id),
+              -pd.knee.kd_Nms_per_rad * 0.3, 1e-12);
+}
+
 TEST(JointOutputTest, FeedForwardActsOnEveryJointButTheLimpStanceAnkle) {
   // The controller decides which joints get which feed-forward (the swing leg's inverse
   // dynamics, gravity on every motor); JointOutput adds it wherever a motor is not limp.
