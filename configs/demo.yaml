@@ -71,6 +71,7 @@ gait:                               # step timing and geometry
   landing_depth_m: 0.003            # swing target below the stance foot; [0, 0.03]
   touchdown_min_phase: 0.95         # earliest switch on contact, x the swing's duration (T); [0.3, 1]
   late_touchdown_phase: 1.3         # switch anyway, x the swing's duration (T); [1, 2]
+  planned_touchdown_phase: 1        # the step's end the LIP plans for, x T; [0.5, 1]
   swing_target_freeze_phase: 0.85   # the landing point stops moving, x T; [0.3, 1]
   swing_horizontal_finish_phase: 0.85  # swing foot's horizontal motion done at, x T; [0.5, 1]
   stand_s: 1                        # balance before stepping; [0, 10]

@@ -325,7 +325,8 @@ def results_robustness(manifest):
     return {"seed": manifest["seed"], "quick": manifest["quick"], "push_setup": push,
             "survival": survival, "largest_survived_all_trials_Ns": largest_all,
             "largest_survived_any_trial_Ns": largest_any,
-            "anchor_Ns": ROBUSTNESS_ANCHOR_NS, "cases": cases, "failing_cases": failing}
+            "anchor_Ns": ROBUSTNESS_ANCHOR_NS, "cases": cases, "failing_cases": failing,
+            "skipped_cases": manifest.get("skipped_cases", [])}
 
 
 def plot_robustness(results, out_path):
@@ -415,8 +416,10 @@ def write_robustness_report(exp_dir, manifest, results):
             f"{fmt(on.get('lateral_error'))} / {fmt(off.get('lateral_error'))} | "
             f"{fmt(on.get('mean_vy_mps'))} / {fmt(off.get('mean_vy_mps'))} |")
     failing = results["failing_cases"]
-    lines += ["", "Cases that fell: " + (", ".join(failing) if failing else "none") + ".", "",
-              "The numbers are in `results.json`; every trial and walk is in `experiment.json`.",
+    lines += ["", "Cases that fell: " + (", ".join(failing) if failing else "none") + ".", ""]
+    for skipped in results["skipped_cases"]:
+        lines += [f"Not run: {skipped['name']} ({md_escape(skipped['reason'])}).", ""]
+    lines += ["The numbers are in `results.json`; every trial and walk is in `experiment.json`.",
               ""]
     with open(os.path.join(exp_dir, "report.md"), "w") as f:
         f.write("\n".join(lines))

@@ -170,6 +170,10 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
   const std::vector<sim::PushTrial>& trials = plan.trials;
   const sim::PushSweep& sweep = plan.sweep;
   const config::WalkConfig& push_base = plan.push_base;
+  for (const auto& [index, reason] : plan.skipped_cases) {
+    std::cerr << "lipwalk: warning: experiment robustness: case '" << plan.cases[index].name
+              << "' not run: " << reason << "\n";
+  }
   if (!options.quiet) {
     std::cerr << "lipwalk: experiment robustness: " << trials.size() << " push trials and "
               << plan.case_runs.size() << " mismatch / terrain walks on " << threads << " thread(s)"
@@ -231,6 +235,10 @@ int RunRobustness(const Experiment& experiment, const ExperimentOptions& options
          {"steps", s.steps},
          {"safety", SafetyJson(s)}});
   }
+  manifest["skipped_cases"] = nlohmann::json::array();
+  for (const auto& [index, reason] : plan.skipped_cases) {
+    manifest["skipped_cases"].push_back({{"name", plan.cases[index].name}, {"reason", reason}});
+  }
   return WriteManifestAndResults(manifest, out_dir, options.quiet);
 }
 
@@ -248,6 +256,13 @@ int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
       config::LoadConfigCases(cases_path.string(), DataDir().string());
   if (options.trials < 1) {
     throw InputError("--trials " + std::to_string(options.trials) + ": expected at least 1");
+  }
+  for (const config::ConfigCase& spec : cases) {  // before any walk: each would end the run
+    config::WalkConfig probe = base_config;
+    config::ApplyCase(spec, cases_path.string(), probe);
+    if (const std::string mismatch = SceneRobotMismatch(probe); !mismatch.empty()) {
+      throw InputError("experiment terrain: case '" + spec.name + "': " + mismatch);
+    }
   }
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
   const int threads = std::clamp(options.threads, 1, 2);

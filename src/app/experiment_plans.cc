@@ -7,6 +7,8 @@
 
 #include "common/data_dir.h"
 #include "common/error.h"
+#include "robot/robot_model.h"
+#include "sim/world.h"
 
 namespace lipwalk::app {
 namespace {
@@ -47,10 +49,24 @@ config::WalkConfig LoadExperimentConfig(const std::string& path,
     throw RunError("the experiment's configuration " + path + " is missing");
   }
   config::WalkConfig walk_config = config::LoadWalkConfig(path);
+  // The shipped experiment files name their scenes relative to the data folder (as the case
+  // files do); a --set sim.model is the user's path, as written.
+  if (!walk_config.sim.model.empty() && fs::path(walk_config.sim.model).is_relative()) {
+    walk_config.sim.model = (DataDir() / walk_config.sim.model).string();
+  }
   for (const std::string& assignment : overrides) {
     config::ApplyOverride(walk_config, assignment, "--set " + assignment);
   }
   return walk_config;
+}
+
+std::string SceneRobotMismatch(const config::WalkConfig& walk_config) {
+  if (walk_config.sim.model.empty()) return "";  // the robot's own shipped scene
+  const std::string path = sim::ScenePath(walk_config);
+  const robot::RobotKind scene_robot = robot::RobotModel::Load(path).kind();
+  if (scene_robot == walk_config.robot) return "";
+  return path + " holds the robot " + robot::RobotKindName(scene_robot) + ", not " +
+         robot::RobotKindName(walk_config.robot);
 }
 
 RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool quick) {
@@ -80,8 +96,15 @@ RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool qu
   for (const sim::PushTrial& trial : plan.trials) {
     plan.jobs.push_back({sim::PushScenario(plan.push_base, plan.sweep, trial), push_settings});
   }
-  // Mismatch and terrain, frontal regulator on and off.
+  // Mismatch and terrain, frontal regulator on and off; a case whose scene holds another robot
+  // is left out before anything runs (it would end the experiment when its walk loads).
   for (std::size_t k = 0; k < plan.cases.size(); ++k) {
+    config::WalkConfig probe = case_config;
+    config::ApplyCase(plan.cases[k], cases_path.string(), probe);
+    if (const std::string mismatch = SceneRobotMismatch(probe); !mismatch.empty()) {
+      plan.skipped_cases.emplace_back(k, mismatch);
+      continue;
+    }
     for (bool regulator : {true, false}) {
       config::WalkConfig walk_config = case_config;
       config::ApplyOverride(walk_config,

@@ -5,6 +5,7 @@
 // is its settings too (WalkJob::settings is the scenario's controller part).
 
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "config/config_cases.h"
@@ -29,7 +30,14 @@ struct RobustnessPlan {
   };
   std::vector<CaseRun> case_runs;  // jobs[trials.size(), ...)
   std::vector<sim::WalkJob> jobs;
+  // Cases not run: their scene holds another robot than the configuration's (the terrain scene
+  // is digit_like's), with the reason.
+  std::vector<std::pair<std::size_t, std::string>> skipped_cases;
 };
+
+// Why `walk_config`'s scene cannot be walked by its robot (the scene holds another one), or ""
+// when it can. Loads the scene.
+std::string SceneRobotMismatch(const config::WalkConfig& walk_config);
 
 // Push trials (push times drawn from push_base.sim.seed), then each mismatch / terrain case of
 // robustness-cases.yaml with the frontal regulator on and off. `quick`: 1 trial at 5 and 30 N*s,

@@ -113,7 +113,7 @@ void WalkingController::Start() {
 }
 
 void WalkingController::StartSwing() {
-  footsteps_.SetStepTime(gait_.nominal_step_time_s());
+  footsteps_.SetStepTime(settings_.gait.planned_touchdown_phase * gait_.nominal_step_time_s());
   references_.StartSwing(kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W,
                          gait_.swing_duration_s());
 }
@@ -148,15 +148,18 @@ void WalkingController::PlanStep() {
   const double planning_heading_rad =
       command_.HeadingAhead_rad(gait_.TimeToTouchdown_s() +
                                 settings_.gait.turn_lookahead_steps * gait_.nominal_step_time_s());
-  const LipPlaneStates& lip =
-      lip_.Update(kinematics_, gait_.stance(), planning_heading_rad, gait_.TimeToTouchdown_s());
+  // The planner sees the step as the LIP will live it: ending at planned_touchdown_phase of it.
+  const double planned = settings_.gait.planned_touchdown_phase;
+  const double planned_end_s = planned * gait_.step_end_s();
+  const LipPlaneStates& lip = lip_.Update(kinematics_, gait_.stance(), planning_heading_rad,
+                                          std::max(0.0, planned_end_s - gait_.time_in_step_s()));
   footsteps_.Plan(
       lip, gait_.stance(), command_.applied(),
-      StepClock{gait_.time_in_step_s(), gait_.nominal_step_time_s(), gait_.step_end_s()});
+      StepClock{gait_.time_in_step_s(), planned * gait_.nominal_step_time_s(), planned_end_s});
   const FootstepPlan& plan = footsteps_.plan();
-  if (plan.step_end_s != gait_.step_end_s()) {
+  if (plan.step_end_s != planned_end_s) {
     // Timing adaptation moved the end: the swing's path is stretched to it.
-    gait_.SetStepEnd(plan.step_end_s);
+    gait_.SetStepEnd(plan.step_end_s / planned);
     references_.SetSwingDuration(gait_.swing_duration_s());
   }
   references_.SetLanding(lip.stance_foot_W, lip.R_WH, Eigen::Vector2d(plan.u_x_m, plan.u_y_m),

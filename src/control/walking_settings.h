@@ -68,6 +68,10 @@ struct GaitSettings {
   // landed every step short, a constant mismatch the deadbeat law turns into a speed error.
   double touchdown_min_phase = 0.95;
   double late_touchdown_phase = 1.3;
+  // Where the LIP planning takes the step to end, x T (the swing keeps its T). A foot that meets
+  // the ground before T switches at touchdown_min_phase: planned at T, those steps are short and
+  // the robot walks faster than the template (Digit v3: contact at 0.8 T, 18 % fast).
+  double planned_touchdown_phase = 1.0;
   double swing_target_freeze_phase = 0.85;
   // The horizontal motion ends early so that the foot is over its target before it can touch.
   double swing_horizontal_finish_phase = 0.85;
@@ -104,6 +108,8 @@ struct GaitSettings {
              "earliest switch on contact, x the swing's duration (T)");
     f.Number("late_touchdown_phase", &S::late_touchdown_phase, Closed(1.0, 2.0),
              "switch anyway, x the swing's duration (T)");
+    f.Number("planned_touchdown_phase", &S::planned_touchdown_phase, Closed(0.5, 1.0),
+             "the step's end the LIP plans for, x T");
     f.Number("swing_target_freeze_phase", &S::swing_target_freeze_phase, Closed(0.3, 1.0),
              "the landing point stops moving, x T");
     f.Number("swing_horizontal_finish_phase", &S::swing_horizontal_finish_phase, Closed(0.5, 1.0),

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "control_testing.h"
+#include "lip/lip_model.h"
 
 // Operator new, mju_malloc and (outside the sanitizers) malloc are counted, once per executable.
 #include "../common/heap_counter.h"
@@ -104,6 +105,36 @@ TEST(WalkingControllerTest, StandsThenStepsOnTheMeasurementsClock) {
   controller.Step(m, WalkCommand{});
   EXPECT_EQ(controller.telemetry().mode, GaitMode::kStepping);
   EXPECT_EQ(controller.telemetry().stance, robot::Side::kLeft);
+}
+
+// gait.planned_touchdown_phase: the footstep law's orbit is the one of steps that last that share
+// of T (the switch comes early, the foot having met the ground).
+TEST(WalkingControllerTest, TheLipPlansTheStepToItsPlannedTouchdown) {
+  for (double planned : {1.0, 0.85}) {
+    std::mt19937_64 rng(7);
+    WalkingSettings settings = Onboard();
+    settings.gait.step_in_place_s = 0.0;
+    settings.gait.planned_touchdown_phase = planned;
+    settings.gait.timing.shortening_s_per_mps = 0.0;  // T stays step_time_s
+    WalkingController controller(Model(), settings, rng);
+    Measurement m = StandingMeasurement(0.0);
+    // 0.05 m/s is reached within 0.1 s at the command's rate limit; the first (half) step ends
+    // on the standing measurement's contact, and the second is not frozen yet 0.2 s in.
+    const int ticks = static_cast<int>(std::lround((settings.gait.stand_s + 0.2) / 0.001));
+    for (int tick = 0; tick <= ticks; ++tick) {
+      m.time_s = tick * 0.001;
+      controller.Step(m, WalkCommand{0.05, 0.0, 0.0});
+    }
+    const ControllerTelemetry& t = controller.telemetry();
+    ASSERT_EQ(t.mode, GaitMode::kStepping);
+    const double vx = t.command_applied.vx_mps;
+    ASSERT_DOUBLE_EQ(vx, 0.05);
+    ASSERT_EQ(t.steps, 1);
+    const lip::LipParams lip{settings.gait.com_height_m, planned * settings.gait.step_time_s};
+    const lip::P1Target orbit = lip::P1TargetFor(lip, vx);
+    EXPECT_NEAR(t.x_star.x(), orbit.x_star.x(), 1e-12) << planned;
+    EXPECT_NEAR(t.x_star.y(), orbit.x_star.y(), 1e-12) << planned;
+  }
 }
 
 TEST(WalkingControllerTest, ATickAllocatesNothingOnTheHeap) {
