@@ -53,7 +53,7 @@ class GaitPhase {
   double swing_duration_s() const { return step_end_s_ - step_start_offset_s_; }
   // How far this swing is, 0 at lift-off, 1 at its planned touchdown. The touchdown window is
   // judged on it: the first swing is half a step long, and the step's own phase would open the
-  // window with that foot still near its apex.
+  // window with that foot still high.
   double swing_phase() const { return swing_time_s() / swing_duration_s(); }
   double time_since_touchdown_s() const { return time_since_touchdown_s_; }
   // The planned end of this step, from now (0 once it is due).
