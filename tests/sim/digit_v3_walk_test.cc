@@ -11,22 +11,21 @@
 namespace lipwalk::sim {
 namespace {
 
-// Digit v3 with its defaults, walking two commands for duration_s; the walk must not fall.
-WalkSummary WalkDigitV3(double duration_s, const CommandSegment& first,
-                        const CommandSegment& second) {
+// Digit v3 with its defaults, walking two commands for duration_s, into *summary; the walk must
+// not fall and has both segments (fatal: call it in ASSERT_NO_FATAL_FAILURE).
+void WalkDigitV3(double duration_s, const CommandSegment& first, const CommandSegment& second,
+                 WalkSummary* summary) {
   WalkConfig config = config::RobotDefaults(robot::RobotKind::kDigitV3);
   config.sim.duration_s = duration_s;
   config.command = {first, second};
-  const WalkSummary summary = RunWalk(config, config, {});
-  EXPECT_FALSE(summary.fell) << "fell at " << summary.fall_time_s << " s";
-  EXPECT_EQ(summary.segments.size(), 2u);
-  return summary;
+  *summary = RunWalk(config, config, {});
+  ASSERT_FALSE(summary->fell) << "fell at " << summary->fall_time_s << " s";
+  ASSERT_EQ(summary->segments.size(), 2u);
 }
 
 TEST(DigitV3WalkTest, StepsInPlaceThenWalksATenthWithTheLoopsClosed) {
-  const WalkSummary summary = WalkDigitV3(12.0, {0.0, 0.0, 0.0, 0.0}, {3.0, 0.1, 0.0, 0.0});
-  ASSERT_FALSE(summary.fell);
-  ASSERT_EQ(summary.segments.size(), 2u);
+  WalkSummary summary;
+  ASSERT_NO_FATAL_FAILURE(WalkDigitV3(12.0, {0.0, 0.0, 0.0, 0.0}, {3.0, 0.1, 0.0, 0.0}, &summary));
   EXPECT_NEAR(summary.segments[0].mean_vx_mps, 0.0, 0.05);
   EXPECT_NEAR(summary.segments[1].mean_vx_mps, 0.1, 0.05);
   EXPECT_GT(summary.steps, 30);
@@ -38,9 +37,8 @@ TEST(DigitV3WalkTest, StepsInPlaceThenWalksATenthWithTheLoopsClosed) {
 // the body on the shin springs ended these walks within 4-20 s on most seeds before the stance
 // knee's Kd was scaled (docs/digit_v3.md).
 TEST(DigitV3WalkTest, WalksHalfAMetrePerSecond) {
-  const WalkSummary summary = WalkDigitV3(15.0, {0.0, 0.0, 0.0, 0.0}, {3.0, 0.5, 0.0, 0.0});
-  ASSERT_FALSE(summary.fell);
-  ASSERT_EQ(summary.segments.size(), 2u);
+  WalkSummary summary;
+  ASSERT_NO_FATAL_FAILURE(WalkDigitV3(15.0, {0.0, 0.0, 0.0, 0.0}, {3.0, 0.5, 0.0, 0.0}, &summary));
   // It walks fast: 0.556 m/s over 5-15 s (0.545 at the end of the five minutes): its steps end
   // at 0.85 T, planned at T. gait.planned_touchdown_phase 0.85 takes it to 0.53 but the in-place
   // drift past the acceptance's 0.3 m (docs/digit_v3.md), so it is not the default.
@@ -50,9 +48,8 @@ TEST(DigitV3WalkTest, WalksHalfAMetrePerSecond) {
 }
 
 TEST(DigitV3WalkTest, WalksSidewaysATenthBothWays) {
-  const WalkSummary summary = WalkDigitV3(14.0, {0.0, 0.0, 0.1, 0.0}, {8.0, 0.0, -0.1, 0.0});
-  ASSERT_FALSE(summary.fell);
-  ASSERT_EQ(summary.segments.size(), 2u);
+  WalkSummary summary;
+  ASSERT_NO_FATAL_FAILURE(WalkDigitV3(14.0, {0.0, 0.0, 0.1, 0.0}, {8.0, 0.0, -0.1, 0.0}, &summary));
   EXPECT_NEAR(summary.segments[0].mean_vy_mps, 0.1, 0.05);
   EXPECT_NEAR(summary.segments[1].mean_vy_mps, -0.1, 0.05);
   EXPECT_LT(summary.max_loop_closure_error_m, 1e-3);
