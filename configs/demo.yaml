@@ -122,12 +122,13 @@ ik:                                 # QP inverse kinematics: task weights and ga
 pd:                                 # joint reference and PD: kp [0, 5000] Nm/rad, kd [0, 500] Nm s/rad
   reference_integration: previous_reference  # q_d integrates from; one of previous_reference | measured | measured_when_loaded
   max_reference_offset_rad: 0.5     # clamp on |q_d - q|; (0, 2]
-  hip_roll: {kp: 500, kd: 100}
-  hip_yaw: {kp: 600, kd: 30}
-  hip_pitch: {kp: 600, kd: 100}
-  knee: {kp: 600, kd: 100}
-  ankle: {kp: 200, kd: 5}           # swing ankle; the stance ankle gets no torque
-  arm: {kp: 100, kd: 10}
+  hip_roll: {kp: 500, kd: 100, drive_kd_max: 500}
+  hip_yaw: {kp: 600, kd: 30, drive_kd_max: 500}
+  hip_pitch: {kp: 600, kd: 100, drive_kd_max: 500}
+  knee: {kp: 600, kd: 100, drive_kd_max: 500}
+  ankle: {kp: 200, kd: 5, drive_kd_max: 500}  # swing ankle; the stance ankle gets no torque
+  arm: {kp: 100, kd: 10, drive_kd_max: 500}
+  damping_in_drive: false           # the Kd term runs in the motor drives (velocity target and damping), not in the torque; true | false
   stance_kd_ramp_s: 0.015           # new stance leg's Kd ramps from 0; [0, 0.1]
   stance_knee_kd_scale: 1           # factor on the knee's Kd while its leg stands; [0, 1]
   swing_feedforward: true           # inverse-dynamics torque on the swing leg; true | false

@@ -226,16 +226,22 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   if (kind != robot::RobotKind::kDigitV3) return config;
   // Digit v3 (docs/digit_v3.md, "Walking"): the stiff joint gains its compliant legs need, the
   // toe motors for the swing foot.
-  config.pd.hip_roll = {600, 60};
-  // A stiff yaw damper: the stance foot turned on the ground under a chattering hip yaw (kd 20).
-  config.pd.hip_yaw = {300, 60};
-  config.pd.hip_pitch = {600, 60};
-  // Kd bounded by the feedback's delay (1 tick of latency plus differentiated encoder rates,
-  // about 2.5 ms): Kd over the reflected rotor inertia (armature) above ~1 / 2 ms rings at the
-  // torque limits. The facts' knee 120 and toe 60 did (knee 0.12 kg m^2, toes 0.036).
-  config.pd.knee = {1400, 60};
-  config.pd.ankle = {400, 20};
-  config.pd.arm = {400, 40};
+  // The Kd terms run in the drives (docs/digit_v3.md, "Damping in the drives"): in the controller
+  // they act on rates 2.5 ms old plus the actuation delay, and with 2 ms of it the robot fell
+  // standing. drive_kd_max: the drives' damping limits (the low-level API's: hip roll 66.8, hip
+  // yaw 26.1, hip pitch and knee 38.05, toes 28.55, arms 66.8 and 26.1 N m s/rad, rounded
+  // down); the swing knee and hip pitch need 60 (38 fell turning), the rest stays on the sample.
+  config.pd.damping_in_drive = true;
+  config.pd.hip_roll = {600, 60, 66.8};
+  config.pd.hip_yaw = {300, 26, 26.1};
+  config.pd.hip_pitch = {600, 60, 38.0};
+  config.pd.knee = {1400, 60, 38.0};
+  config.pd.ankle = {400, 20, 28.5};
+  config.pd.arm = {400, 26, 26.1};
+  // With the rates' delay gone from the damping, the IK's torso and CoM height feedback (20 and
+  // 10 /s) shook the standing robot off its feet under 2 ms of actuation delay.
+  config.ik.torso_orientation.gain_per_s = 10.0;
+  config.ik.com_height.gain_per_s = 5.0;
   // Feed-forward through the rods (the open tree's inverse dynamics misses their forces).
   config.pd.gravity_feedforward = true;
   // The compliant legs let the CoM bob +-5 cm each step (the LIP's constant height lost): a
@@ -256,6 +262,9 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.gait.com_height_m = 0.97;
   config.gait.swing_clearance_m = 0.07;
   config.gait.touchdown_min_phase = 0.85;
+  // Its steps switch at 0.85-0.9 T: planned at T it walked 10 % fast (0.55 m/s for 0.5); at 0.85
+  // it crept forward in place (0.2-0.44 m in 60 s); 0.92 walks 0.538 and drifts 0.08-0.15 m.
+  config.gait.planned_touchdown_phase = 0.92;
   // Arm swing is not tuned on Digit v3 yet (its shoulder frames differ from digit_like's).
   config.gait.arm_swing_rad_per_m = 0.0;
   // Step-timing adaptation made Digit v3 drift 0.56 m in place and fall in the long walk

@@ -77,6 +77,7 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
   const int stance_leg = stepping ? static_cast<int>(stance) : -2;
   // Right after touchdown the Kd term reacts to the impact and kicks the new stance leg into its
   // torque limits; ramping Kd in over a few milliseconds removes the bounce.
+  torque_.damping_commanded = pd_.damping_in_drive;
   const double kd_ramp = pd_.stance_kd_ramp_s > 0.0
                              ? std::min(1.0, time_since_touchdown_s / pd_.stance_kd_ramp_s)
                              : 1.0;
@@ -85,15 +86,30 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
     const bool on_stance_leg = actuator.leg == stance_leg;
     if (on_stance_leg && actuator.ankle) {
       torque_.torque_Nm(a) = 0.0;
+      torque_.damping_Nms_per_rad(a) = 0.0;
+      torque_.velocity_target_radps(a) = 0.0;
       continue;
     }
     double kd = actuator.gains.kd_Nms_per_rad;
     if (on_stance_leg) kd *= actuator.knee ? kd_ramp * pd_.stance_knee_kd_scale : kd_ramp;
     const int dof = actuator.joint.dof_address;
     const double feedforward = feedforward_Nm(dof);
-    const double tau = actuator.gains.kp_Nm_per_rad * (reference_rad_(a) - q_rad(a)) +
-                       kd * (qvel_desired(dof) - qdot_radps(a)) + feedforward;
+    const double stiffness_Nm = actuator.gains.kp_Nm_per_rad * (reference_rad_(a) - q_rad(a));
     const double limit = actuator.joint.torque_limit_Nm;
+    if (pd_.damping_in_drive) {
+      // The drive takes the Kd up to its limit; the rest acts on the measured rate, here.
+      const double kd_drive = std::min(kd, actuator.gains.drive_kd_max_Nms_per_rad);
+      const double rate_error = qvel_desired(dof) - qdot_radps(a);
+      // Counted on the controller's part; the drive clamps the sum to the same limit.
+      const double tau = stiffness_Nm + (kd - kd_drive) * rate_error + feedforward;
+      const double limited = std::clamp(tau, -limit, limit);
+      if (limited != tau) ++torque_saturations_;
+      torque_.torque_Nm(a) = limited;
+      torque_.damping_Nms_per_rad(a) = kd_drive;
+      torque_.velocity_target_radps(a) = qvel_desired(dof);
+      continue;
+    }
+    const double tau = stiffness_Nm + kd * (qvel_desired(dof) - qdot_radps(a)) + feedforward;
     const double limited = std::clamp(tau, -limit, limit);
     if (limited != tau) ++torque_saturations_;
     torque_.torque_Nm(a) = limited;
@@ -102,9 +118,18 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
 }
 
 const TorqueCommand& JointOutput::DampingTorques(const JointVector& qdot_radps) {
+  const double kd = pd_.damping_mode_kd_Nms_per_rad;
+  torque_.damping_commanded = pd_.damping_in_drive;
   for (int a = 0; a < kActuatorCount; ++a) {
+    torque_.velocity_target_radps(a) = 0.0;
+    if (pd_.damping_in_drive) {
+      torque_.torque_Nm(a) = 0.0;
+      torque_.damping_Nms_per_rad(a) = kd;
+      continue;
+    }
     const double rate = qdot_radps(a);
-    torque_.torque_Nm(a) = std::isfinite(rate) ? -pd_.damping_mode_kd_Nms_per_rad * rate : 0.0;
+    torque_.torque_Nm(a) = std::isfinite(rate) ? -kd * rate : 0.0;
+    torque_.damping_Nms_per_rad(a) = 0.0;
   }
   return torque_;
 }

@@ -3,8 +3,9 @@
 // integrated into q_d (from the previous reference or the measurement), kept within the joint
 // limits and max_reference_offset_rad of the measurement (clamps counted). Torques are PD on
 // (q_d - q, qdot_d - qdot) plus the swing leg's feed-forward, within the motor limits
-// (saturations counted). While stepping the stance ankle is limp, exactly zero torque: the
-// paper's underactuated walking; the new stance leg's Kd ramps in after touchdown.
+// (saturations counted); with `damping_in_drive` the D part goes to the drives as a velocity
+// target and a damping instead of into the torque. While stepping the stance ankle is limp, exactly
+// zero torque: the paper's underactuated walking; the new stance leg's Kd ramps in after touchdown.
 
 #include <array>
 

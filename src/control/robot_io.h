@@ -56,8 +56,22 @@ inline void WriteMeasuredJoints(const robot::RobotModel& model, const Measuremen
   }
 }
 
+// Per motor, joint side (the backend divides by the gear): the low-level API's drive law, which
+// the drive runs at its own rate on its own encoder, tau = torque + damping (velocity - qdot).
+// Damping 0 (the default) is a plain torque command.
 struct TorqueCommand {
-  JointVector torque_Nm = JointVector::Zero();  // joint side (the backend divides by the gear)
+  JointVector torque_Nm = JointVector::Zero();
+  JointVector velocity_target_radps = JointVector::Zero();
+  JointVector damping_Nms_per_rad = JointVector::Zero();
+  // The controller's Kd is in the damping fields (a backend adds no damping of its own then,
+  // even where it is 0: a limp ankle, a Kd ramping in after touchdown).
+  bool damping_commanded = false;
+
+  // The drive law's torque at the joint rates `qdot_radps`.
+  double DriveTorqueNm(int actuator, double qdot_radps) const {
+    return torque_Nm(actuator) +
+           damping_Nms_per_rad(actuator) * (velocity_target_radps(actuator) - qdot_radps);
+  }
 };
 
 // A backend the walking loop talks to. MuJoCo implements it in src/sim; hardware would too.

@@ -301,12 +301,16 @@ inline const settings::Names<ReferenceIntegration>& ReferenceIntegrationNames() 
 struct JointGains {
   double kp_Nm_per_rad = 0.0;
   double kd_Nms_per_rad = 0.0;
+  // The drive's damping limit (Digit's low-level API reports one per motor): with
+  // pd.damping_in_drive the Kd above it stays in the controller's torque, on the measured rate.
+  double drive_kd_max_Nms_per_rad = 500.0;
 
   template <class Fields>
   static void Describe(Fields& f) {
     f.Flow();
     f.Number("kp", &JointGains::kp_Nm_per_rad, Closed(0.0, 5000.0), "Nm/rad");
     f.Number("kd", &JointGains::kd_Nms_per_rad, Closed(0.0, 500.0), "Nm s/rad");
+    f.Number("drive_kd_max", &JointGains::drive_kd_max_Nms_per_rad, Closed(0.0, 500.0), "Nm s/rad");
   }
 };
 
@@ -320,6 +324,10 @@ struct PdSettings {
   JointGains knee{600, 100};
   JointGains ankle{200, 5};  // swing ankle; the stance ankle gets zero torque
   JointGains arm{100, 10};
+  // Where the Kd term runs. In the controller it acts on the measured rates, behind the sensing
+  // and actuation delays, which bound Kd; in the drives (the low-level API's velocity target and
+  // damping fields) it acts on the drive's own encoder at the drive's rate, beyond those delays.
+  bool damping_in_drive = false;
   double stance_kd_ramp_s = 0.015;  // Kd right after touchdown would kick the new stance leg
   // Factor on the knee's Kd while its leg stands. Behind a series spring (Digit v3's shin) a
   // stiff motor-side damper holds the knee to the IK's rigid-leg rate, and the body bounces on
@@ -353,6 +361,8 @@ struct PdSettings {
     f.Section("knee", &S::knee, "");
     f.Section("ankle", &S::ankle, "swing ankle; the stance ankle gets no torque");
     f.Section("arm", &S::arm, "");
+    f.Flag("damping_in_drive", &S::damping_in_drive,
+           "the Kd term runs in the motor drives (velocity target and damping), not in the torque");
     f.Number("stance_kd_ramp_s", &S::stance_kd_ramp_s, Closed(0.0, 0.1),
              "new stance leg's Kd ramps from 0");
     f.Number("stance_knee_kd_scale", &S::stance_knee_kd_scale, Closed(0.0, 1.0),

@@ -162,12 +162,12 @@ std::string HardwareReportJson(const HardwareReport& r) {
                {"mean_tick_s", r.loop.ticks > 0 ? r.loop.total_tick_s / r.loop.ticks : 0.0},
                {"elapsed_s", r.loop.elapsed_s}};
   const WatchdogCounters& w = r.watchdog;
-  j["watchdog"] = {
-      {"stale_observation", w.stale_observation}, {"error_flag", w.error_flag},
-      {"connection_lost", w.connection_lost},     {"read_errors", w.read_errors},
-      {"invalid_torque", w.invalid_torque},       {"slow_ticks", r.slow_ticks},
-      {"damping_ticks", w.damping_ticks},         {"torque_clamps", w.torque_clamps},
-      {"observations", w.observations},           {"reads_without_data", w.reads_without_data}};
+  j["watchdog"] = {{"stale_observation", w.stale_observation},  {"error_flag", w.error_flag},
+                   {"connection_lost", w.connection_lost},      {"read_errors", w.read_errors},
+                   {"invalid_torque", w.invalid_torque},        {"slow_ticks", r.slow_ticks},
+                   {"damping_ticks", w.damping_ticks},          {"torque_clamps", w.torque_clamps},
+                   {"damping_clamps", w.damping_clamps},        {"observations", w.observations},
+                   {"reads_without_data", w.reads_without_data}};
   j["fault"] = FaultCauseName(r.fault);
   j["fault_tick"] = r.fault_tick;
   j["controller_steps"] = r.controller_steps;

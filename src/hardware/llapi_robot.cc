@@ -229,16 +229,14 @@ void LlapiRobot::SendDamping() {
 
 void LlapiRobot::Write(const control::TorqueCommand& command) {
   if (!initialized_) throw RunError("LlapiRobot::Write before Connect()");
-  if (!faulted()) {
-    double torque_Nm[kLlapiMotorCount];
-    maps_.MotorRatesToLlapi(command.torque_Nm, torque_Nm);
-    for (int i = 0; i < kLlapiMotorCount; ++i) {
-      if (!std::isfinite(torque_Nm[i])) {
-        ++counters_.invalid_torque;
-        EnterDamping(FaultCause::kInvalidTorque);
-        break;
-      }
-    }
+  const bool finite =
+      command.torque_Nm.allFinite() &&
+      (!command.damping_commanded ||
+       (command.damping_Nms_per_rad.allFinite() && command.velocity_target_radps.allFinite() &&
+        (command.damping_Nms_per_rad.array() >= 0.0).all()));
+  if (!faulted() && !finite) {
+    ++counters_.invalid_torque;
+    EnterDamping(FaultCause::kInvalidTorque);
   }
   if (faulted()) {
     SendDamping();
@@ -246,16 +244,30 @@ void LlapiRobot::Write(const control::TorqueCommand& command) {
   }
   llapi_command_t& c = api_->command;
   double torque_Nm[kLlapiMotorCount];
+  double velocity_target_radps[kLlapiMotorCount];
   maps_.MotorRatesToLlapi(command.torque_Nm, torque_Nm);
+  maps_.MotorRatesToLlapi(command.velocity_target_radps, velocity_target_radps);
   const llapi_observation_t& o = api_->observation;
   for (int i = 0; i < kLlapiMotorCount; ++i) {
-    const double limit = torque_limit_(maps_.motors()[i].model_index);
+    const int model_index = maps_.motors()[i].model_index;
+    const double limit = torque_limit_(model_index);
     double tau = torque_Nm[i];
     if (std::abs(tau) > limit) {
       tau = std::clamp(tau, -limit, limit);
       ++counters_.torque_clamps;
     }
     c.motors[i].torque = tau;
+    // The controller's own drive damping (pd.damping_in_drive), within the drive's limit.
+    if (command.damping_commanded) {
+      double damping = command.damping_Nms_per_rad(model_index);
+      if (damping > damping_limit_(model_index)) {
+        damping = damping_limit_(model_index);
+        ++counters_.damping_clamps;
+      }
+      c.motors[i].velocity = velocity_target_radps[i];
+      c.motors[i].damping = damping;
+      continue;
+    }
     // A motor commanded exactly zero is limp by design (the stance ankle): no drive damping.
     const bool damp = tau != 0.0 && drive_damping_[i] > 0.0;
     c.motors[i].velocity = damp ? o.motor.velocity[i] : 0.0;

@@ -53,6 +53,7 @@ struct WatchdogCounters {
   int invalid_torque = 0;
   long damping_ticks = 0;       // Write() calls that sent damping
   long torque_clamps = 0;       // motor-ticks clamped to the limits
+  long damping_clamps = 0;      // motor-ticks whose drive damping exceeded the drive's limit
   long observations = 0;        // new observations read
   long reads_without_data = 0;  // Read() calls with no new observation
 };

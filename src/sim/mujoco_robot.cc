@@ -127,27 +127,36 @@ void MujocoRobot::SetSensors(const config::Sensors& sensors, std::uint64_t seed)
 void MujocoRobot::SetActuationDelay(int ticks) {
   if (ticks < 0) throw InputError("actuation delay: " + std::to_string(ticks) + " ticks < 0");
   delay_ticks_ = ticks;
-  delay_line_.assign(static_cast<std::size_t>(ticks) + 1, control::JointVector::Zero());
+  delay_line_.assign(static_cast<std::size_t>(ticks) + 1, control::TorqueCommand{});
   delay_head_ = 0;
 }
 
+void MujocoRobot::ApplyDriveLaw(const control::TorqueCommand& command) {
+  // The drives close their damping loop on their own encoders at the physics rate: the rate
+  // of this step's start, not the one the controller measured (which the delay does not reach).
+  mjData& d = data_.mj();
+  for (int a = 0; a < model_->nu(); ++a) {
+    const double qdot = d.qvel[model_->actuated(a).dof_address];
+    d.ctrl[a] = command.DriveTorqueNm(a, qdot) * inverse_gear_(a);  // motor side
+  }
+}
+
 void MujocoRobot::Write(const control::TorqueCommand& command) {
-  Eigen::Map<Eigen::VectorXd> ctrl(data_.mj().ctrl, model_->nu());
-  // The command is joint-side torque; the motors' controls are motor-side (over the gear).
-  if (delay_ticks_ == 0) {
-    ctrl = command.torque_Nm.cwiseProduct(inverse_gear_);
-  } else {
+  const control::TorqueCommand* applied = &command;
+  if (delay_ticks_ > 0) {
     // The slot written now is read delay_ticks_ writes later (the oldest slot of the ring).
-    delay_line_[delay_head_] = command.torque_Nm;
+    delay_line_[delay_head_] = command;
     delay_head_ = (delay_head_ + 1) % delay_line_.size();
-    ctrl = delay_line_[delay_head_].cwiseProduct(inverse_gear_);
+    applied = &delay_line_[delay_head_];
   }
   const Clock::time_point start = Clock::now();
   const mjModel& m = model_->mj();
   mjData& d = data_.mj();
+  ApplyDriveLaw(*applied);
   mj_step2(&m, &d);
   AccumulateAcceleration();
   for (int i = 1; i < substeps_; ++i) {
+    ApplyDriveLaw(*applied);  // qvel is this step's start state
     mj_step(&m, &d);
     AccumulateAcceleration();
   }

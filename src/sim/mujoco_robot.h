@@ -2,9 +2,10 @@
 // The MuJoCo backend of the robot interface: physics at the model's timestep (0.5 ms), the
 // controller's period given by its settings (WalkingSettings::control_dt_s, a whole number of
 // timesteps). Read() runs mj_step1 of the period's first physics step and measures; Write()
-// applies the torques, finishes that step (mj_step2) and runs the period's remaining steps with
-// the same torques. The controller thus sees the kinematics of the state it acts on. One Read()
-// then one Write() per period. No global callbacks.
+// applies the command, finishes that step (mj_step2) and runs the period's remaining steps with
+// the same command (its drive damping acting on each step's own joint rates). The controller thus
+// sees the kinematics of the state it acts on. One Read() then one Write() per period. No global
+// callbacks.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -66,6 +67,7 @@ class MujocoRobot final : public WalkBackend, public PushTarget, public estimati
   void Measure();
   void TrackClosureError();
   void AccumulateAcceleration();
+  void ApplyDriveLaw(const control::TorqueCommand& command);  // mjData::ctrl for this step
 
   const robot::RobotModel* model_;
   robot::RobotData data_;
@@ -79,7 +81,7 @@ class MujocoRobot final : public WalkBackend, public PushTarget, public estimati
   int acceleration_samples_ = 0;
   Eigen::Vector3d previous_velocity_W_ = Eigen::Vector3d::Zero();
   int delay_ticks_ = 0;
-  std::vector<control::JointVector> delay_line_;  // ring buffer of delay_ticks_ + 1 commands
+  std::vector<control::TorqueCommand> delay_line_;  // ring buffer of delay_ticks_ + 1 commands
   control::JointVector inverse_gear_ = control::JointVector::Ones();  // 1 / gear per actuator
   std::size_t delay_head_ = 0;
   double physics_s_ = 0.0;

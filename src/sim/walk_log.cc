@@ -144,7 +144,7 @@ const char* const kLegJointColumns[robot::kLegJointCount] = {
     "hip_roll", "hip_yaw", "hip_pitch", "knee", "ankle_pitch", "ankle_roll"};
 
 // Per leg joint, left leg first: position and rate as measured (what the controller got) and
-// the torque commanded.
+// the torque commanded (with drive damping: the drive law at the measured rate).
 void AddJointColumns(std::vector<LogColumn>* c) {
   for (robot::Side side : {robot::Side::kLeft, robot::Side::kRight}) {
     for (int j = 0; j < robot::kLegJointCount; ++j) {
@@ -161,7 +161,8 @@ void AddJointColumns(std::vector<LogColumn>* c) {
         return r.tick.measurement->joint_velocity_radps(actuator(r));
       }));
       c->push_back(Column("tau" + suffix, [actuator](const LogRow& r) {
-        return r.tick.torque->torque_Nm(actuator(r));
+        const int a = actuator(r);
+        return r.tick.torque->DriveTorqueNm(a, r.tick.measurement->joint_velocity_radps(a));
       }));
     }
   }

@@ -322,7 +322,7 @@ TEST(RoundTrip, ToYamlIsCommented) {
   EXPECT_NE(yaml.find("[0.2, 0.6]"), std::string::npos);
   EXPECT_NE(yaml.find("  - {t_s: 0, vx_mps: 0, vy_mps: 0, yaw_rate_radps: 0}"), std::string::npos);
   EXPECT_NE(yaml.find("disturbances: []"), std::string::npos);
-  EXPECT_NE(yaml.find("  hip_roll: {kp: 500, kd: 100}"), std::string::npos);
+  EXPECT_NE(yaml.find("  hip_roll: {kp: 500, kd: 100, drive_kd_max: 500}"), std::string::npos);
   std::ostringstream printed;
   printed << WalkConfig{};
   EXPECT_EQ(printed.str(), yaml);

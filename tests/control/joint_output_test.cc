@@ -1,5 +1,5 @@
 // The joint output stage: the limp stance ankle (exactly zero torque), the Kd ramp after
-// touchdown, the swing-only feed-forward, limits and their counters.
+// touchdown, the swing-only feed-forward, limits and their counters, the Kd in the drives.
 
 #include "control/joint_output.h"
 
@@ -192,6 +192,69 @@ TEST(JointOutputTest, DampingOpposesTheRateAndIgnoresANonFiniteOne) {
   const TorqueCommand& torque = f.output.DampingTorques(qdot);
   EXPECT_EQ(torque.torque_Nm(3), 0.0);
   EXPECT_DOUBLE_EQ(torque.torque_Nm(0), -f.pd.damping_mode_kd_Nms_per_rad * 0.2);
+}
+
+// With the Kd in the drives, the drive law at the controller's measured rates gives the same torque
+// as the Kd in the controller, for every joint, stepping or standing, ramping in or not; the
+// drive gets at most drive_kd_max of it and the rest stays in the torque.
+TEST(JointOutputTest, DampingInTheDrivesIsTheSamePdAtTheMeasuredRate) {
+  PdSettings in_controller;
+  in_controller.stance_knee_kd_scale = 0.3;
+  in_controller.knee.drive_kd_max_Nms_per_rad = 40.0;  // below the knee's Kd: split
+  PdSettings in_drive = in_controller;
+  in_drive.damping_in_drive = true;
+  const JointVector q = testing::StandingMeasurement().joint_position_rad;
+  JointVector qdot;
+  Eigen::VectorXd qvel_desired = Eigen::VectorXd::Zero(Model().nv());
+  for (int a = 0; a < kActuatorCount; ++a) {
+    qdot(a) = 0.1 * (a % 5) - 0.2;
+    qvel_desired(Model().actuated(a).dof_address) = 0.05 * (a % 3);
+  }
+  const Eigen::VectorXd feedforward = Eigen::VectorXd::Constant(Model().nv(), 0.7);
+  for (const bool stepping : {false, true}) {
+    for (const double since_touchdown_s : {0.005, 1.0}) {
+      JointOutput reference(Model(), in_controller, kPeriod_s);
+      JointOutput drive(Model(), in_drive, kPeriod_s);
+      JointVector offset = q;
+      offset.array() += 0.01;  // a small position error: Kp acts too, unsaturated
+      reference.Reset(offset);
+      drive.Reset(offset);
+      const TorqueCommand& expected = reference.Torques(qvel_desired, q, qdot, feedforward,
+                                                        stepping, Side::kLeft, since_touchdown_s);
+      const TorqueCommand& command = drive.Torques(qvel_desired, q, qdot, feedforward, stepping,
+                                                   Side::kLeft, since_touchdown_s);
+      EXPECT_FALSE(expected.damping_commanded);
+      EXPECT_TRUE(command.damping_commanded);
+      ASSERT_EQ(reference.torque_saturations(), 0);
+      for (int a = 0; a < kActuatorCount; ++a) {
+        EXPECT_NEAR(command.DriveTorqueNm(a, qdot(a)), expected.torque_Nm(a), 1e-9) << a;
+      }
+      const int knee = Model().leg(Side::kRight, robot::kKnee).actuator_id;  // swing when stepping
+      const int hip = Model().leg(Side::kRight, robot::kHipPitch).actuator_id;
+      EXPECT_EQ(command.damping_Nms_per_rad(knee), 40.0);  // split: the rest in the torque
+      EXPECT_EQ(command.damping_Nms_per_rad(hip), in_drive.hip_pitch.kd_Nms_per_rad);  // all
+      EXPECT_EQ(command.velocity_target_radps(hip),
+                qvel_desired(Model().actuated(hip).dof_address));
+      if (stepping) {  // the limp stance ankle: nothing at all
+        const int ankle = Model().leg(Side::kLeft, robot::kFootMotorA).actuator_id;
+        EXPECT_EQ(command.torque_Nm(ankle), 0.0);
+        EXPECT_EQ(command.damping_Nms_per_rad(ankle), 0.0);
+      }
+    }
+  }
+}
+
+TEST(JointOutputTest, DampingModeInTheDrivesCommandsOnlyTheDamping) {
+  PdSettings pd;
+  pd.damping_in_drive = true;
+  JointOutput output(Model(), pd, kPeriod_s);
+  JointVector qdot = JointVector::Constant(0.2);
+  qdot(3) = std::numeric_limits<double>::quiet_NaN();  // the drive damps on its own encoder
+  const TorqueCommand& torque = output.DampingTorques(qdot);
+  EXPECT_TRUE(torque.damping_commanded);
+  EXPECT_TRUE((torque.torque_Nm.array() == 0.0).all());
+  EXPECT_TRUE((torque.velocity_target_radps.array() == 0.0).all());
+  EXPECT_TRUE((torque.damping_Nms_per_rad.array() == pd.damping_mode_kd_Nms_per_rad).all());
 }
 
 }  // namespace

@@ -1,11 +1,12 @@
 // The hardware backend (LlapiRobot) through lipwalk's MuJoCo stand-in of the low-level API: the
 // same backend code as on a robot, through the same C calls. What is checked: the limits read at
 // connection, the measurement equal to the simulated robot's state through the maps (also a
-// permuted, signed map), the commands as the drives get them (the PD split leaves the torque at
-// the sample exactly the controller's), no heap in Read()/Write(), and the watchdog: a dropped
-// link, a stale stream and the error flag each lead to damping, counted. Digit v3 does not walk
-// reliably yet (it falls after 7-18 s), so the closed loop runs the controller 3 s (stand, then
-// step in place) and checks the calls and that it did not fall, not a walk.
+// permuted, signed map), the commands as the drives get them (with the Kd in the controller the
+// torque at the sample is exactly the controller's; with it in the drives their damping and
+// velocity target are the controller's), no heap in Read()/Write(), and the watchdog: a dropped
+// link, a stale stream and the error flag each lead to damping, counted. The closed loop runs
+// the controller 1.5 s (stand, then step in place) and checks the calls and that it did not fall;
+// the walking itself is checked in tests/sim.
 
 #include <gtest/gtest.h>
 
@@ -127,47 +128,125 @@ TEST_F(LlapiRobotTest, MeasurementIsTheSimulatedRobotsStateThroughTheMaps) {
   }
 }
 
-TEST_F(LlapiRobotTest, TheDrivesGetTheControllersTorqueAtTheSampleAndDampingBetween) {
-  const config::WalkConfig config = HardwareConfig();
-  LlapiSettings settings;
-  ASSERT_GT(settings.drive_damping_fraction, 0.0);
-  LlapiRobot robot(model_, settings, LlapiMaps::ForModel(model_));
+// Runs the controller 1.5 s in lock step (stand, then stepping in place: limp ankles) and hands
+// each tick's controller command, measurement and the command sent to `check(motor, ...)`.
+template <class Check>
+void StandAndStep(const robot::RobotModel& model, const config::WalkConfig& config,
+                  const LlapiSettings& settings, Check check) {
+  LlapiRobot robot(model, settings, LlapiMaps::ForModel(model));
   std::mt19937_64 rng(1);
-  control::WalkingController controller(model_, config, rng);
+  control::WalkingController controller(model, config, rng);
   robot.Connect();   // after the controller's construction: the watchdog runs from here
   robot.SendIdle();  // lock step: the next observation comes after a command
-  int limp = 0;
-  int damped = 0;
-  for (int tick = 0; tick < 1500; ++tick) {  // stand, then stepping in place (limp ankles)
+  for (int tick = 0; tick < 1500; ++tick) {
     const control::Measurement& m = robot.Read();
     ASSERT_TRUE(robot.fresh());
-    const control::TorqueCommand& torque = controller.Step(m, control::WalkCommand{});
-    robot.Write(torque);
+    const control::TorqueCommand& command = controller.Step(m, control::WalkCommand{});
+    robot.Write(command);
     const llapi_command_t& sent = standin::LastCommand();
     ASSERT_TRUE(sent.apply_command);
     EXPECT_EQ(sent.fallback_opmode, static_cast<int>(OpMode::kDamping));
-    for (int i = 0; i < kLlapiMotorCount; ++i) {
+    for (int i = 0; i < kLlapiMotorCount; ++i) {  // the identity map: LLAPI i is actuator i
       const double limit = robot.torque_limit_Nm()(i);
-      const double expected = std::clamp(torque.torque_Nm(i), -limit, limit);
-      ASSERT_DOUBLE_EQ(sent.motors[i].torque, expected) << "motor " << i << " tick " << tick;
-      // First physics step: the drive's damping acts about the measured velocity, so the torque
-      // applied is exactly the one sent.
-      EXPECT_NEAR(standin::AppliedTorques(0)[i], expected, 1e-9) << "motor " << i;
-      if (expected == 0.0) {
-        ++limp;
-        EXPECT_EQ(sent.motors[i].damping, 0.0);  // a limp ankle stays limp
-      } else {
-        ++damped;
-        EXPECT_DOUBLE_EQ(sent.motors[i].damping,
-                         settings.drive_damping_fraction * robot.damping_limit_Nms()(i));
-        EXPECT_DOUBLE_EQ(sent.motors[i].velocity, m.joint_velocity_radps(i));
-      }
+      ASSERT_DOUBLE_EQ(sent.motors[i].torque, std::clamp(command.torque_Nm(i), -limit, limit))
+          << "motor " << i << " tick " << tick;
+      check(i, command, m, sent.motors[i], robot);
     }
   }
+  EXPECT_FALSE(robot.faulted());
+  EXPECT_EQ(robot.counters().damping_clamps, 0);
+  EXPECT_FALSE(sim::TorsoFallen(standin::Robot()->base_state()));
+}
+
+TEST_F(LlapiRobotTest, TheDrivesGetTheControllersTorqueAtTheSampleAndDampingBetween) {
+  config::WalkConfig config = HardwareConfig();
+  config.pd.damping_in_drive = false;  // the controller's torque holds its Kd term
+  LlapiSettings settings;
+  ASSERT_GT(settings.drive_damping_fraction, 0.0);
+  int limp = 0;
+  int damped = 0;
+  StandAndStep(model_, config, settings,
+               [&](int i, const control::TorqueCommand& command, const control::Measurement& m,
+                   const llapi_motor_t& sent, const LlapiRobot& robot) {
+                 // First physics step: the drive's damping acts about the measured velocity, so
+                 // the torque applied is exactly the one sent.
+                 EXPECT_NEAR(standin::AppliedTorques(0)[i], sent.torque, 1e-9) << "motor " << i;
+                 EXPECT_EQ(command.damping_Nms_per_rad(i), 0.0);
+                 if (sent.torque == 0.0) {
+                   ++limp;
+                   EXPECT_EQ(sent.damping, 0.0);  // a limp ankle stays limp
+                 } else {
+                   ++damped;
+                   EXPECT_DOUBLE_EQ(sent.damping,
+                                    settings.drive_damping_fraction * robot.damping_limit_Nms()(i));
+                   EXPECT_DOUBLE_EQ(sent.velocity, m.joint_velocity_radps(i));
+                 }
+               });
   EXPECT_GT(limp, 0);  // stepping in place did limp the stance ankle
   EXPECT_GT(damped, 0);
+}
+
+TEST_F(LlapiRobotTest, TheControllersKdGoesToTheDrivesDampingAndVelocityTarget) {
+  const config::WalkConfig config = HardwareConfig();
+  ASSERT_TRUE(config.pd.damping_in_drive);  // Digit v3's default
+  int limp = 0;
+  int damped = 0;
+  StandAndStep(model_, config, LlapiSettings{},
+               [&](int i, const control::TorqueCommand& command, const control::Measurement& m,
+                   const llapi_motor_t& sent, const LlapiRobot& robot) {
+                 EXPECT_DOUBLE_EQ(sent.damping, command.damping_Nms_per_rad(i)) << "motor " << i;
+                 EXPECT_LE(sent.damping, robot.damping_limit_Nms()(i));
+                 // No damping of the backend's own: the limp stance ankle (and a Kd ramping in
+                 // after touchdown) gets none.
+                 if (sent.torque == 0.0 && sent.damping == 0.0) ++limp;
+                 if (sent.damping > 0.0) ++damped;
+                 EXPECT_DOUBLE_EQ(sent.velocity, command.velocity_target_radps(i));
+                 // First physics step: the drive's law at the velocity the controller measured
+                 // (the stand-in's encoders are exact), clamped to the drive's own limit.
+                 const double limit = robot.robot_torque_limit_Nm()(i);
+                 const double law = std::clamp(
+                     sent.torque + sent.damping * (sent.velocity - m.joint_velocity_radps(i)),
+                     -limit, limit);
+                 EXPECT_NEAR(standin::AppliedTorques(0)[i], law, 1e-9) << "motor " << i;
+               });
+  EXPECT_GT(limp, 0);
+  EXPECT_GT(damped, 0);
+}
+
+TEST_F(LlapiRobotTest, ADampingAboveTheDrivesLimitIsClampedAndCounted) {
+  LlapiRobot robot(model_, LlapiSettings{}, LlapiMaps::ForModel(model_));
+  robot.Connect();
+  robot.SendIdle();
+  robot.Read();
+  control::TorqueCommand command;
+  command.torque_Nm.setConstant(1.0);
+  command.damping_commanded = true;
+  command.damping_Nms_per_rad = 2.0 * robot.damping_limit_Nms();
+  command.damping_Nms_per_rad(3) = 0.5 * robot.damping_limit_Nms()(3);  // one within the limit
+  robot.Write(command);
+  for (int i = 0; i < kLlapiMotorCount; ++i) {
+    const double expected = (i == 3 ? 0.5 : 1.0) * robot.damping_limit_Nms()(i);
+    EXPECT_DOUBLE_EQ(standin::LastCommand().motors[i].damping, expected) << "motor " << i;
+  }
+  EXPECT_EQ(robot.counters().damping_clamps, kLlapiMotorCount - 1);
   EXPECT_FALSE(robot.faulted());
-  EXPECT_FALSE(sim::TorsoFallen(standin::Robot()->base_state()));
+}
+
+TEST_F(LlapiRobotTest, ANonFiniteOrNegativeDampingLatchesDamping) {
+  for (const double bad : {std::nan(""), -1.0}) {
+    LlapiRobot robot(model_, LlapiSettings{}, LlapiMaps::ForModel(model_));
+    robot.Connect();
+    robot.SendIdle();
+    robot.Read();
+    control::TorqueCommand command;
+    command.damping_commanded = true;
+    command.damping_Nms_per_rad.setConstant(1.0);
+    command.damping_Nms_per_rad(5) = bad;
+    robot.Write(command);
+    EXPECT_TRUE(robot.faulted()) << bad;
+    EXPECT_EQ(robot.counters().invalid_torque, 1);
+    EXPECT_EQ(standin::LastCommand().fallback_opmode, static_cast<int>(OpMode::kDamping));
+  }
 }
 
 TEST_F(LlapiRobotTest, ReadAndWriteAllocateNothing) {

@@ -14,9 +14,10 @@ namespace {
 // Digit v3 with its defaults, walking two commands for duration_s, into *summary; the walk must
 // not fall and has both segments (fatal: call it in ASSERT_NO_FATAL_FAILURE).
 void WalkDigitV3(double duration_s, const CommandSegment& first, const CommandSegment& second,
-                 WalkSummary* summary) {
+                 WalkSummary* summary, int actuation_delay_ticks = 0) {
   WalkConfig config = config::RobotDefaults(robot::RobotKind::kDigitV3);
   config.sim.duration_s = duration_s;
+  config.world.actuation_delay_ticks = actuation_delay_ticks;
   config.command = {first, second};
   *summary = RunWalk(config, config, {});
   ASSERT_FALSE(summary->fell) << "fell at " << summary->fall_time_s << " s";
@@ -39,11 +40,20 @@ TEST(DigitV3WalkTest, StepsInPlaceThenWalksATenthWithTheLoopsClosed) {
 TEST(DigitV3WalkTest, WalksHalfAMetrePerSecond) {
   WalkSummary summary;
   ASSERT_NO_FATAL_FAILURE(WalkDigitV3(15.0, {0.0, 0.0, 0.0, 0.0}, {3.0, 0.5, 0.0, 0.0}, &summary));
-  // It walks fast: 0.556 m/s over 5-15 s (0.545 at the end of the five minutes): its steps end
-  // at 0.85 T, planned at T. gait.planned_touchdown_phase 0.85 takes it to 0.53 but the in-place
-  // drift past the acceptance's 0.3 m (docs/digit_v3.md), so it is not the default.
-  EXPECT_NEAR(summary.segments[1].mean_vx_mps, 0.5, 0.1);
+  EXPECT_NEAR(summary.segments[1].mean_vx_mps, 0.5, 0.05);
   EXPECT_NEAR(summary.segments[1].mean_vy_mps, 0.0, 0.05);
+  EXPECT_LT(summary.max_loop_closure_error_m, 1e-3);
+}
+
+// Digit's torques reach its motors about 3 ms late. With the Kd terms in the controller it fell
+// standing at 0.8 s (both feet off the ground, every leg joint between its torque limits); with
+// them in the drives, on the drives' own encoders, it stands and walks.
+TEST(DigitV3WalkTest, StandsAndWalksWithThreeMillisecondsOfActuationLatency) {
+  WalkSummary summary;
+  ASSERT_NO_FATAL_FAILURE(
+      WalkDigitV3(10.0, {0.0, 0.0, 0.0, 0.0}, {3.0, 0.3, 0.0, 0.0}, &summary, 3));
+  EXPECT_NEAR(summary.segments[0].mean_vx_mps, 0.0, 0.05);
+  EXPECT_NEAR(summary.segments[1].mean_vx_mps, 0.3, 0.05);
   EXPECT_LT(summary.max_loop_closure_error_m, 1e-3);
 }
 

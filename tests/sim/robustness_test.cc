@@ -144,6 +144,39 @@ TEST(RobustnessTest, ActuationLatencyDelaysTorquesByExactlyNTicks) {
   }
 }
 
+// The drives' damping acts on the rate of the physics step it drives, not on the one the command
+// was computed from: with the latency the command arrives late, its damping still meets the
+// current rate. One physics step a period, so that ctrl after Write() is that step's.
+TEST(RobustnessTest, TheDrivesDampingActsOnTheCurrentRateBeyondTheLatency) {
+  const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
+  const double timestep_s = model.mj().opt.timestep;
+  for (int delay : {0, 2}) {
+    MujocoRobot robot(model, timestep_s);
+    robot.SetActuationDelay(delay);
+    std::vector<control::TorqueCommand> sent;
+    for (int k = 0; k < 40; ++k) {
+      const control::Measurement& m = robot.Read();
+      control::TorqueCommand command;
+      command.damping_commanded = true;
+      for (int a = 0; a < control::kActuatorCount; ++a) {
+        command.torque_Nm(a) = 0.5 * (a % 3) + 0.01 * k;
+        command.velocity_target_radps(a) = 0.1 * (a % 4) - 0.01 * k;
+        command.damping_Nms_per_rad(a) = 2.0 + a + 0.1 * k;
+      }
+      sent.push_back(command);
+      const control::JointVector rate_now = m.joint_velocity_radps;  // exact readings
+      robot.Write(command);
+      for (int a = 0; a < control::kActuatorCount; ++a) {
+        const double expected =
+            k < delay ? 0.0
+                      : sent[k - delay].DriveTorqueNm(a, rate_now(a)) / model.actuated(a).gear;
+        ASSERT_NEAR(robot.data().mj().ctrl[a], expected, 1e-12)
+            << "delay " << delay << " tick " << k << " actuator " << a;
+      }
+    }
+  }
+}
+
 TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
   const control::CommandEnvelope envelope;
   WalkConfig scenario = Walk(envelope.max_forward_mps + 0.5, 4.5);
