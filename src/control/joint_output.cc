@@ -100,7 +100,7 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
       // The drive takes the Kd up to its limit; the rest acts on the measured rate, here.
       const double kd_drive = std::min(kd, actuator.gains.drive_kd_max_Nms_per_rad);
       const double rate_error = qvel_desired(dof) - qdot_radps(a);
-      // Counted on the controller's part; the drive clamps the sum to the same limit.
+      // Counted on the controller's part; the drive clamps the sum to its own limit.
       const double tau = stiffness_Nm + (kd - kd_drive) * rate_error + feedforward;
       const double limited = std::clamp(tau, -limit, limit);
       if (limited != tau) ++torque_saturations_;
@@ -124,7 +124,7 @@ const TorqueCommand& JointOutput::DampingTorques(const JointVector& qdot_radps) 
     torque_.velocity_target_radps(a) = 0.0;
     if (pd_.damping_in_drive) {
       torque_.torque_Nm(a) = 0.0;
-      torque_.damping_Nms_per_rad(a) = kd;
+      torque_.damping_Nms_per_rad(a) = std::min(kd, actuators_[a].gains.drive_kd_max_Nms_per_rad);
       continue;
     }
     const double rate = qdot_radps(a);

@@ -31,7 +31,9 @@ class JointOutput {
   const TorqueCommand& Torques(const Eigen::VectorXd& qvel_desired, const JointVector& q_rad,
                                const JointVector& qdot_radps, const Eigen::VectorXd& feedforward_Nm,
                                bool stepping, robot::Side stance, double time_since_touchdown_s);
-  // Joint damping only (fall, fault); a joint whose rate is not finite gets zero.
+  // Joint damping only (fall, fault): in the controller a joint whose rate is not finite gets
+  // zero; in the drives (damping_in_drive) the drive damps on its own encoder, within
+  // drive_kd_max.
   const TorqueCommand& DampingTorques(const JointVector& qdot_radps);
 
   const TorqueCommand& torque() const { return torque_; }

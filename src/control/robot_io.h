@@ -1,9 +1,10 @@
 #pragma once
 // What crosses the boundary between the controller and a robot, simulated or real: measurements
-// in, joint torques out. The measurement holds only what Digit's low-level API gives (motor
-// encoders and torques, the raw IMU, and Agility's own base estimate, flagged as such): no foot
-// switches and no simulator truth. Foot contact and the base's velocity are estimated on board
-// (src/estimation); the simulator's truth reaches only the runner's judge and the log.
+// in, motor commands out (torque, and optionally the drives' velocity target and damping). The
+// measurement holds only what Digit's low-level API gives (motor encoders and torques, the raw IMU,
+// and Agility's own base estimate, flagged as such): no foot switches and no simulator truth. Foot
+// contact and the base's velocity are estimated on board (src/estimation); the simulator's truth
+// reaches only the runner's judge and the log.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -67,8 +68,10 @@ struct TorqueCommand {
   // even where it is 0: a limp ankle, a Kd ramping in after touchdown).
   bool damping_commanded = false;
 
-  // The drive law's torque at the joint rates `qdot_radps`.
+  // The drive law's torque at the joint rate `qdot_radps` (the torque alone without
+  // damping_commanded, as a backend sends it then).
   double DriveTorqueNm(int actuator, double qdot_radps) const {
+    if (!damping_commanded) return torque_Nm(actuator);
     return torque_Nm(actuator) +
            damping_Nms_per_rad(actuator) * (velocity_target_radps(actuator) - qdot_radps);
   }

@@ -88,7 +88,7 @@ bool WalkingController::LoadMeasurement(const Measurement& m) {
 
 const TorqueCommand& WalkingController::HandleInvalidMeasurement(const Measurement& measurement) {
   // Hold the last torques for this tick and count it; too many in a row is a fault: damping
-  // mode, on the joint rates that are still finite.
+  // mode (on the joint rates that are still finite, or in the drives on their own encoders).
   ++telemetry_.invalid_measurements;
   ++telemetry_.consecutive_invalid_measurements;
   if (telemetry_.consecutive_invalid_measurements >= kMaxConsecutiveInvalidMeasurements &&

@@ -229,12 +229,12 @@ void LlapiRobot::SendDamping() {
 
 void LlapiRobot::Write(const control::TorqueCommand& command) {
   if (!initialized_) throw RunError("LlapiRobot::Write before Connect()");
-  const bool finite =
+  const bool valid =
       command.torque_Nm.allFinite() &&
       (!command.damping_commanded ||
        (command.damping_Nms_per_rad.allFinite() && command.velocity_target_radps.allFinite() &&
         (command.damping_Nms_per_rad.array() >= 0.0).all()));
-  if (!faulted() && !finite) {
+  if (!faulted() && !valid) {
     ++counters_.invalid_torque;
     EnterDamping(FaultCause::kInvalidTorque);
   }

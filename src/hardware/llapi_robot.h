@@ -6,14 +6,17 @@
 //
 // Read() polls the newest observation and maps it to the model's order (LlapiMaps); Write() maps
 // the joint torques back, clamps them to the smaller of the robot's limits (llapi_get_limits) and
-// the model's, and sends them. The PD split: the torque goes as the drive's feed-forward, and on
-// every motor not commanded exactly zero (the controller's limp stance ankle) the drive also gets
-// damping about the velocity measured this tick (velocity target = that velocity), so the drive,
-// at its own rate, damps what moves between our ticks and during the link's latency while at the
-// sample the torque is exactly the controller's. A watchdog latches damping mode (zero torque,
-// the drives' damping, fallback_opmode Damping) on: no new observation for stale_timeout_s, the
-// observation's error flag, a lost connection, a failed read, or a non-finite torque; each cause
-// is counted. Read() and Write() allocate nothing and never block.
+// the model's, and sends them. A command with damping_commanded (pd.damping_in_drive) brings its
+// own velocity targets and dampings: they are sent as they are, a damping above the robot's limit
+// clamped and counted. Otherwise the PD split is ours: the torque goes as the drive's
+// feed-forward, and on every motor not commanded exactly zero (the controller's limp stance ankle)
+// the drive also gets damping about the velocity measured this tick (velocity target = that
+// velocity), so the drive, at its own rate, damps what moves between our ticks and during the
+// link's latency while at the sample the torque is exactly the controller's. A watchdog latches
+// damping mode (zero torque, the drives' damping, fallback_opmode Damping) on: no new observation
+// for stale_timeout_s, the observation's error flag, a lost connection, a failed read, or an
+// invalid command (a non-finite torque, velocity target or damping, a negative damping; counted
+// as invalid_torque); each cause is counted. Read() and Write() allocate nothing and never block.
 
 #include <array>
 #include <chrono>
@@ -37,7 +40,8 @@ struct LlapiSettings {
   double connect_timeout_s = 1.0;  // for the first observation and the limits
   double stale_timeout_s = 0.010;  // no new observation for this long: damping
   // Drive damping on moving motors, a fraction of each motor's damping limit (0 turns it off);
-  // Agility: ~20 % of the limit is "reasonable in most situations".
+  // Agility: ~20 % of the limit is "reasonable in most situations". Not used for a command that
+  // brings its own damping (damping_commanded: pd.damping_in_drive, Digit v3's default).
   double drive_damping_fraction = 0.05;
   double fault_damping_fraction = 0.2;  // damping mode
   OpMode fallback_opmode = OpMode::kDamping;

@@ -162,7 +162,9 @@ void AddJointColumns(std::vector<LogColumn>* c) {
       }));
       c->push_back(Column("tau" + suffix, [actuator](const LogRow& r) {
         const int a = actuator(r);
-        return r.tick.torque->DriveTorqueNm(a, r.tick.measurement->joint_velocity_radps(a));
+        const double rate = r.tick.measurement->joint_velocity_radps(a);
+        const control::TorqueCommand& command = *r.tick.torque;
+        return std::isfinite(rate) ? command.DriveTorqueNm(a, rate) : command.torque_Nm(a);
       }));
     }
   }

@@ -4,9 +4,9 @@
 // permuted, signed map), the commands as the drives get them (with the Kd in the controller the
 // torque at the sample is exactly the controller's; with it in the drives their damping and
 // velocity target are the controller's), no heap in Read()/Write(), and the watchdog: a dropped
-// link, a stale stream and the error flag each lead to damping, counted. The closed loop runs
-// the controller 1.5 s (stand, then step in place) and checks the calls and that it did not fall;
-// the walking itself is checked in tests/sim.
+// link, a stale stream and the error flag each lead to damping, counted. The closed-loop tests
+// run the controller 1.5-3 s (stand, then step in place) and check the calls and that it did not
+// fall; the walking itself is checked in tests/sim.
 
 #include <gtest/gtest.h>
 
@@ -114,14 +114,24 @@ TEST_F(LlapiRobotTest, MeasurementIsTheSimulatedRobotsStateThroughTheMaps) {
       EXPECT_DOUBLE_EQ(m.imu_orientation_W.w(), d.qpos[3]);
       EXPECT_DOUBLE_EQ(m.imu_orientation_W.z(), d.qpos[6]);
       EXPECT_TRUE(m.base_estimate_valid);
-      // A torque per model actuator reaches the LLAPI motor the map names, with its sign.
+      // A torque per model actuator reaches the LLAPI motor the map names, with its sign; so do
+      // a velocity target (signed) and a damping (not) when the command brings its own.
       control::TorqueCommand command;
-      for (int a = 0; a < control::kActuatorCount; ++a) command.torque_Nm(a) = 0.01 * (a + 1);
+      command.damping_commanded = tick % 2 == 1;
+      for (int a = 0; a < control::kActuatorCount; ++a) {
+        command.torque_Nm(a) = 0.01 * (a + 1);
+        command.velocity_target_radps(a) = 0.02 * (a + 1);
+        command.damping_Nms_per_rad(a) = 0.1 * (a + 1);
+      }
       robot.Write(command);
       for (int i = 0; i < kLlapiMotorCount; ++i) {
         const ChannelMap& c = maps.motors()[i];
-        EXPECT_DOUBLE_EQ(standin::LastCommand().motors[i].torque,
-                         c.sign * command.torque_Nm(c.model_index));
+        const llapi_motor_t& sent = standin::LastCommand().motors[i];
+        EXPECT_DOUBLE_EQ(sent.torque, c.sign * command.torque_Nm(c.model_index));
+        if (command.damping_commanded) {
+          EXPECT_DOUBLE_EQ(sent.velocity, c.sign * command.velocity_target_radps(c.model_index));
+          EXPECT_DOUBLE_EQ(sent.damping, command.damping_Nms_per_rad(c.model_index));
+        }
       }
     }
     EXPECT_FALSE(robot.faulted());
@@ -254,12 +264,17 @@ TEST_F(LlapiRobotTest, ReadAndWriteAllocateNothing) {
   LlapiRobot robot(model_, LlapiSettings{}, LlapiMaps::ForModel(model_));
   robot.Connect();
   control::TorqueCommand command;
+  control::TorqueCommand drive_command;  // the drives' own damping and velocity targets
+  drive_command.damping_commanded = true;
+  drive_command.torque_Nm.setConstant(0.5);
+  drive_command.velocity_target_radps.setConstant(0.1);
+  drive_command.damping_Nms_per_rad.setConstant(1.0);
   robot.Read();
   robot.Write(command);
   test_support::HeapCounter::Start();
   for (int tick = 0; tick < 100; ++tick) {
     robot.Read();
-    robot.Write(command);
+    robot.Write(tick % 2 == 0 ? command : drive_command);
   }
   standin::FreezeObservations(true);  // the watchdog's path too
   for (int tick = 0; tick < 30; ++tick) {

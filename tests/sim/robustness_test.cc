@@ -177,6 +177,54 @@ TEST(RobustnessTest, TheDrivesDampingActsOnTheCurrentRateBeyondTheLatency) {
   }
 }
 
+// Two physics steps a period: the drives act again on the second step's own rates. Oracle: a copy
+// of the simulator's state stepped by hand, the drive law set before each step.
+TEST(RobustnessTest, TheDrivesDampingActsAgainOnEveryPhysicsStepOfAPeriod) {
+  const robot::RobotModel model = robot::RobotModel::Load(robot::RobotModel::DefaultScenePath());
+  const mjModel& m = model.mj();
+  MujocoRobot robot(model, 2 * m.opt.timestep);
+  ASSERT_EQ(robot.substeps(), 2);
+  control::TorqueCommand command;
+  command.damping_commanded = true;
+  command.damping_Nms_per_rad.setConstant(50.0);  // strong enough to change the rates in a step
+  command.velocity_target_radps.setConstant(0.5);
+  mjData* by_hand = mj_makeData(&m);
+  auto apply_law = [&](mjData* d) {
+    for (int a = 0; a < model.nu(); ++a) {
+      const double qdot = d->qvel[model.actuated(a).dof_address];
+      d->ctrl[a] = command.DriveTorqueNm(a, qdot) / model.actuated(a).gear;
+    }
+  };
+  for (int k = 0; k < 20; ++k) {
+    robot.Read();  // mj_step1 of the period's first step
+    mj_copyData(by_hand, &m, &robot.data().mj());
+    robot.Write(command);
+    apply_law(by_hand);
+    mj_step2(&m, by_hand);
+    apply_law(by_hand);  // the second step's own rates
+    mj_step(&m, by_hand);
+    for (int i = 0; i < m.nv; ++i) ASSERT_EQ(robot.data().mj().qvel[i], by_hand->qvel[i]) << k;
+  }
+  // Holding the first step's ctrl through the second step (one law a period) differs.
+  mj_copyData(by_hand, &m, &robot.data().mj());
+  mjData* held = mj_makeData(&m);
+  mj_copyData(held, &m, by_hand);
+  mj_step1(&m, by_hand);
+  mj_step1(&m, held);
+  apply_law(by_hand);
+  apply_law(held);
+  mj_step2(&m, by_hand);
+  mj_step2(&m, held);
+  apply_law(by_hand);
+  mj_step(&m, by_hand);
+  mj_step(&m, held);
+  double difference = 0.0;
+  for (int i = 0; i < m.nv; ++i) difference += std::abs(by_hand->qvel[i] - held->qvel[i]);
+  EXPECT_GT(difference, 0.0);
+  mj_deleteData(held);
+  mj_deleteData(by_hand);
+}
+
 TEST(RobustnessTest, CommandOutsideTheEnvelopeIsClampedAndCounted) {
   const control::CommandEnvelope envelope;
   WalkConfig scenario = Walk(envelope.max_forward_mps + 0.5, 4.5);

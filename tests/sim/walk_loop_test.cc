@@ -13,6 +13,7 @@
 #include "../common/heap_counter.h"
 #include "../common/mujoco_heap_hook.h"
 #include "common/error.h"
+#include "config/walk_config.h"
 #include "sim/mujoco_robot.h"
 #include "sim/walk_session.h"
 #include "sim_testing.h"
@@ -109,16 +110,12 @@ TEST(WalkLoopTest, TheBackendsPeriodIsTheControllers) {
   EXPECT_THROW(MujocoRobot(model, 1.5 * timestep_s), InputError);
 }
 
-TEST(WalkSessionTest, TicksAllocateNothingOnceWalking) {
-  if (!HeapCounter::Available()) GTEST_SKIP() << "malloc is not counted under a sanitizer";
-  WalkConfig scenario;
-  scenario.sim.duration_s = 6.0;
-  scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0}, CommandSegment{3.0, 0.2, 0.0, 0.0}};
-  scenario.disturbances = {Disturbance{4.0, {50.0, 0.0, 0.0}, 0.1}};
+// Runs `scenario` 1.5 s (stepping by then), then to its end counting heap allocations: none.
+void ExpectTicksAllocateNothing(const WalkConfig& scenario) {
   const std::filesystem::path dir = testing::TempDir("session_heap");
   RunOptions options;
   options.out_dir = dir.string();
-  WalkSession session(scenario, {}, options);
+  WalkSession session(scenario, scenario, options);        // the controller on the same settings
   for (int tick = 0; tick < 1500; ++tick) session.Tick();  // stepping by then
   HeapCounter::Start();
   while (!session.done()) session.Tick();
@@ -131,6 +128,26 @@ TEST(WalkSessionTest, TicksAllocateNothingOnceWalking) {
   EXPECT_GT(summary.controller_share, 0.0);
   EXPECT_LE(summary.controller_share + summary.physics_share, 1.0);
   std::filesystem::remove_all(dir);
+}
+
+TEST(WalkSessionTest, TicksAllocateNothingOnceWalking) {
+  if (!HeapCounter::Available()) GTEST_SKIP() << "malloc is not counted under a sanitizer";
+  WalkConfig scenario;
+  scenario.sim.duration_s = 6.0;
+  scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0}, CommandSegment{3.0, 0.2, 0.0, 0.0}};
+  scenario.disturbances = {Disturbance{4.0, {50.0, 0.0, 0.0}, 0.1}};
+  ExpectTicksAllocateNothing(scenario);
+}
+
+// Digit v3's closed chains, its Kd in the drives and a delay line of whole commands.
+TEST(WalkSessionTest, TicksAllocateNothingOnDigitV3WithTheDrivesDampingAndLatency) {
+  if (!HeapCounter::Available()) GTEST_SKIP() << "malloc is not counted under a sanitizer";
+  WalkConfig scenario = config::RobotDefaults(robot::RobotKind::kDigitV3);
+  ASSERT_TRUE(scenario.pd.damping_in_drive);
+  scenario.world.actuation_delay_ticks = 2;
+  scenario.sim.duration_s = 3.0;
+  scenario.command = {CommandSegment{0.0, 0.0, 0.0, 0.0}, CommandSegment{1.5, 0.2, 0.0, 0.0}};
+  ExpectTicksAllocateNothing(scenario);
 }
 
 }  // namespace
