@@ -258,9 +258,8 @@ int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
     throw InputError("--trials " + std::to_string(options.trials) + ": expected at least 1");
   }
   for (const config::ConfigCase& spec : cases) {  // before any walk: each would end the run
-    config::WalkConfig probe = base_config;
-    config::ApplyCase(spec, cases_path.string(), probe);
-    if (const std::string mismatch = SceneRobotMismatch(probe); !mismatch.empty()) {
+    const std::string mismatch = CaseSceneRobotMismatch(base_config, spec, cases_path.string());
+    if (!mismatch.empty()) {
       throw InputError("experiment terrain: case '" + spec.name + "': " + mismatch);
     }
   }

@@ -60,7 +60,10 @@ config::WalkConfig LoadExperimentConfig(const std::string& path,
   return walk_config;
 }
 
-std::string SceneRobotMismatch(const config::WalkConfig& walk_config) {
+std::string CaseSceneRobotMismatch(const config::WalkConfig& base, const config::ConfigCase& spec,
+                                   const std::string& cases_path) {
+  config::WalkConfig walk_config = base;
+  config::ApplyCase(spec, cases_path, walk_config);
   if (walk_config.sim.model.empty()) return "";  // the robot's own shipped scene
   const std::string path = sim::ScenePath(walk_config);
   const robot::RobotKind scene_robot = robot::RobotModel::Load(path).kind();
@@ -99,9 +102,9 @@ RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool qu
   // Mismatch and terrain, frontal regulator on and off; a case whose scene holds another robot
   // is left out before anything runs (it would end the experiment when its walk loads).
   for (std::size_t k = 0; k < plan.cases.size(); ++k) {
-    config::WalkConfig probe = case_config;
-    config::ApplyCase(plan.cases[k], cases_path.string(), probe);
-    if (const std::string mismatch = SceneRobotMismatch(probe); !mismatch.empty()) {
+    const std::string mismatch =
+        CaseSceneRobotMismatch(case_config, plan.cases[k], cases_path.string());
+    if (!mismatch.empty()) {
       plan.skipped_cases.emplace_back(k, mismatch);
       continue;
     }

@@ -35,9 +35,10 @@ struct RobustnessPlan {
   std::vector<std::pair<std::size_t, std::string>> skipped_cases;
 };
 
-// Why `walk_config`'s scene cannot be walked by its robot (the scene holds another one), or ""
-// when it can. Loads the scene.
-std::string SceneRobotMismatch(const config::WalkConfig& walk_config);
+// Why `base` with the case `spec` (of the file `cases_path`) applied has a scene its robot cannot
+// walk (the scene holds another one), or "" when it can. Loads the scene.
+std::string CaseSceneRobotMismatch(const config::WalkConfig& base, const config::ConfigCase& spec,
+                                   const std::string& cases_path);
 
 // Push trials (push times drawn from push_base.sim.seed), then each mismatch / terrain case of
 // robustness-cases.yaml with the frontal regulator on and off. `quick`: 1 trial at 5 and 30 N*s,

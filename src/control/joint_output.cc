@@ -95,24 +95,18 @@ const TorqueCommand& JointOutput::Torques(const Eigen::VectorXd& qvel_desired,
     const int dof = actuator.joint.dof_address;
     const double feedforward = feedforward_Nm(dof);
     const double stiffness_Nm = actuator.gains.kp_Nm_per_rad * (reference_rad_(a) - q_rad(a));
+    // In the drives: the Kd up to the drive's limit; the rest acts on the measured rate, here.
+    const double kd_drive =
+        pd_.damping_in_drive ? std::min(kd, actuator.gains.drive_kd_max_Nms_per_rad) : 0.0;
+    const double rate_error = qvel_desired(dof) - qdot_radps(a);
+    const double tau = stiffness_Nm + (kd - kd_drive) * rate_error + feedforward;
+    // Counted on the controller's part; a drive clamps the sum to its own limit.
     const double limit = actuator.joint.torque_limit_Nm;
-    if (pd_.damping_in_drive) {
-      // The drive takes the Kd up to its limit; the rest acts on the measured rate, here.
-      const double kd_drive = std::min(kd, actuator.gains.drive_kd_max_Nms_per_rad);
-      const double rate_error = qvel_desired(dof) - qdot_radps(a);
-      // Counted on the controller's part; the drive clamps the sum to its own limit.
-      const double tau = stiffness_Nm + (kd - kd_drive) * rate_error + feedforward;
-      const double limited = std::clamp(tau, -limit, limit);
-      if (limited != tau) ++torque_saturations_;
-      torque_.torque_Nm(a) = limited;
-      torque_.damping_Nms_per_rad(a) = kd_drive;
-      torque_.velocity_target_radps(a) = qvel_desired(dof);
-      continue;
-    }
-    const double tau = stiffness_Nm + kd * (qvel_desired(dof) - qdot_radps(a)) + feedforward;
     const double limited = std::clamp(tau, -limit, limit);
     if (limited != tau) ++torque_saturations_;
     torque_.torque_Nm(a) = limited;
+    torque_.damping_Nms_per_rad(a) = kd_drive;
+    torque_.velocity_target_radps(a) = pd_.damping_in_drive ? qvel_desired(dof) : 0.0;
   }
   return torque_;
 }

@@ -113,7 +113,7 @@ void WalkingController::Start() {
 }
 
 void WalkingController::StartSwing() {
-  footsteps_.SetStepTime(settings_.gait.planned_touchdown_phase * gait_.nominal_step_time_s());
+  footsteps_.SetStepTime(PlannedStepTime_s());
   references_.StartSwing(kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W,
                          gait_.swing_duration_s());
 }
@@ -153,9 +153,8 @@ void WalkingController::PlanStep() {
   const double planned_end_s = planned * gait_.step_end_s();
   const LipPlaneStates& lip = lip_.Update(kinematics_, gait_.stance(), planning_heading_rad,
                                           std::max(0.0, planned_end_s - gait_.time_in_step_s()));
-  footsteps_.Plan(
-      lip, gait_.stance(), command_.applied(),
-      StepClock{gait_.time_in_step_s(), planned * gait_.nominal_step_time_s(), planned_end_s});
+  footsteps_.Plan(lip, gait_.stance(), command_.applied(),
+                  StepClock{gait_.time_in_step_s(), PlannedStepTime_s(), planned_end_s});
   const FootstepPlan& plan = footsteps_.plan();
   if (plan.step_end_s != planned_end_s) {
     // Timing adaptation moved the end: the swing's path is stretched to it.

@@ -112,6 +112,10 @@ class WalkingController {
   void StartSwing();
   void EndStep();
   void PlanStep();
+  // The step time the LIP plans for: gait.planned_touchdown_phase of the nominal T.
+  double PlannedStepTime_s() const {
+    return settings_.gait.planned_touchdown_phase * gait_.nominal_step_time_s();
+  }
   bool SwingContactIsEarly() const;
   void FillIkTargets(ik::IkTargets* targets);
   void ComputeFeedforward(const Eigen::VectorXd& qvel_desired, double dt_s);
