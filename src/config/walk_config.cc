@@ -254,10 +254,13 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // The loaded leg's reference follows the measurement (no wind-up against the ground through
   // the springs), the swing leg tracks its path.
   config.pd.reference_integration = control::ReferenceIntegration::kMeasuredWhenLoaded;
-  // The stance knee drives the shin spring: its full Kd ties it to the IK's rigid-leg rate and
-  // the body bounces on the spring (flight 10 % of the time at 0.5 m/s); a weak one leaves the
-  // height to the feed-forward's support force.
-  config.pd.stance_knee_kd_scale = 0.3;
+  // The stance knee keeps its full Kd (in the drive): at 0.3 of it, the new stance leg gave way
+  // after a backward step's landing (knee at its 231 N m, the CoM dropped 2 cm and rebounded
+  // into a hop) and lateral walking lost the frontal state on some seeds
+  // (docs/digit_v3.md, "The stance knee's damping and the speed trim").
+  // With it the robot crept 5 mm/s in place and walked 7 % fast, at a zero pre-impact error: the
+  // speed trim removes that.
+  config.footstep.velocity_trim.gain_per_s = 0.3;
   // Nearly as tall as the stand (CoM 0.952 m): a bent knee saturates (231 N m) in stance.
   config.gait.com_height_m = 0.97;
   config.gait.swing_clearance_m = 0.07;

@@ -37,6 +37,7 @@ WalkingController::WalkingController(const robot::RobotModel& model,
       kinematics_(model),
       estimator_(model, settings.estimator, settings.estimation, truth),
       command_(settings.envelope),
+      trim_(settings.footstep.velocity_trim),
       gait_(settings.gait, settings.ground),
       ground_(settings.ground),
       lip_(model, settings.gait, settings.footstep.velocity_source),
@@ -121,6 +122,7 @@ void WalkingController::StartSwing() {
 void WalkingController::EndStep() {
   // The LIP state of the last tick is the measured pre-impact state of the step that ends.
   footsteps_.OnTouchdown(lip_.states(), gait_.stance());
+  trim_.OnTouchdown(kinematics_.com_position_W().head<2>(), command_.heading_rad());
   gait_.SwitchStance(settings_.gait.NominalStepTime_s(command_.applied().vx_mps));
   swing_contact_s_ = 0.0;
   // The new stance sole, where it really is: the ground's reference (a foothold once settled).
@@ -153,7 +155,7 @@ void WalkingController::PlanStep() {
   const double planned_end_s = planned * gait_.step_end_s();
   const LipPlaneStates& lip = lip_.Update(kinematics_, gait_.stance(), planning_heading_rad,
                                           std::max(0.0, planned_end_s - gait_.time_in_step_s()));
-  footsteps_.Plan(lip, gait_.stance(), command_.applied(),
+  footsteps_.Plan(lip, gait_.stance(), trim_.Trimmed(command_.applied()),
                   StepClock{gait_.time_in_step_s(), PlannedStepTime_s(), planned_end_s});
   const FootstepPlan& plan = footsteps_.plan();
   if (plan.step_end_s != planned_end_s) {
@@ -214,6 +216,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
     StartSwing();
   }
   if (gait_.stepping()) {
+    trim_.Accumulate(command_.applied(), command_.heading_rad(), dt_s);
     ground_.Update(dt_s);
     swing_contact_s_ =
         foot_contact_[static_cast<int>(gait_.swing())] ? swing_contact_s_ + dt_s : 0.0;
@@ -307,6 +310,8 @@ void WalkingController::PublishTelemetry() {
   t.command_applied = command_.applied();
   t.command_requested = command_.requested();
   t.command_clamps = command_.clamps();
+  t.velocity_trim_H_mps = trim_.trim_H_mps();
+  t.velocity_trim_limits = trim_.limits();
   t.heading_rad = command_.heading_rad();
   const LipPlaneStates& lip = lip_.states();
   t.lip_x = lip.x;

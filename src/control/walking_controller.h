@@ -1,7 +1,8 @@
 #pragma once
 // The walking controller of the paper, wired from its stages (see ../../README.md, "Controller"):
 //
-//   CommandShaper (envelope, rate limit, heading) -> GaitPhase (stance switch) ->
+//   CommandShaper (envelope, rate limit, heading) -> VelocityTrim (integral on the walked speed)
+//   -> GaitPhase (stance switch) ->
 //   LipStateEstimator (LIP state, end-of-step prediction) -> FootstepPlanner (u = u* + K (x - x*)
 //   + phi per plane, neural regulators on both planes) -> TaskReferences (CoM height, torso
 //   upright, Bezier swing foot to u) -> QP inverse kinematics -> JointOutput (q_d, PD with
@@ -24,6 +25,7 @@
 #include "control/lip_state.h"
 #include "control/robot_io.h"
 #include "control/task_references.h"
+#include "control/velocity_trim.h"
 #include "control/walking_settings.h"
 #include "estimation/state_estimator.h"
 #include "ik/qp_ik.h"
@@ -77,7 +79,9 @@ struct ControllerTelemetry {
   int consecutive_invalid_measurements = 0;  // now; reaching kMax... means damping mode
   bool invalid_measurement_fault = false;    // damping mode was entered for invalid measurements
   int command_clamps = 0;                    // ticks whose command was outside the envelope
-  WalkCommand command_requested;             // the last command given to Step(), before clamping
+  Eigen::Vector2d velocity_trim_H_mps = Eigen::Vector2d::Zero();  // added to the applied command
+  int velocity_trim_limits = 0;   // touchdowns at which the speed trim reached its bound
+  WalkCommand command_requested;  // the last command given to Step(), before clamping
 };
 
 class WalkingController {
@@ -126,6 +130,7 @@ class WalkingController {
   robot::Kinematics kinematics_;
   estimation::StateEstimator estimator_;
   CommandShaper command_;
+  VelocityTrim trim_;
   GaitPhase gait_;
   GroundEstimator ground_;
   LipStateEstimator lip_;

@@ -232,6 +232,23 @@ struct PlaneAdaptation {
   }
 };
 
+// Integral action on the walked speed (control/velocity_trim.h): the stride's speed error,
+// integrated at gain_per_s, is added to the command the footstep law gets. Off by default; on
+// Digit v3 (docs/digit_v3.md, "The stance knee's damping and the speed trim").
+struct VelocityTrimSettings {
+  double gain_per_s = 0.0;  // 0: off
+  double limit_mps = 0.1;   // bound on |trim| per axis
+
+  template <class Fields>
+  static void Describe(Fields& f) {
+    using S = VelocityTrimSettings;
+    f.Flow();
+    f.Number("gain_per_s", &S::gain_per_s, Closed(0.0, 5.0),
+             "integral gain on the stride's speed error (0: off)");
+    f.Number("limit_mps", &S::limit_mps, Closed(0.0, 0.5), "bound on the trim, per axis");
+  }
+};
+
 // The footstep law per plane, u = u* + K (x - x*) + phi, and the bounds on the step.
 struct FootstepSettings {
   // Sagittal adaptation on: it removes the template's speed undershoot.
@@ -249,6 +266,7 @@ struct FootstepSettings {
   double max_step_length_m = 0.6;
   double min_step_width_m = 0.08;  // the feet never cross
   double max_step_width_m = 0.5;
+  VelocityTrimSettings velocity_trim;
 
   lip::StepGainConfig Gain(lip::StepGainKind kind) const {
     return lip::StepGainConfig{kind, lqr_q_position, lqr_q_velocity, lqr_r_placement};
@@ -273,6 +291,8 @@ struct FootstepSettings {
     f.Number("min_step_width_m", &S::min_step_width_m, Closed(0.0, 0.3),
              "the swing foot lands at least this far to its side");
     f.Number("max_step_width_m", &S::max_step_width_m, Closed(0.1, 1.0), "bound on |u_y|");
+    f.Section("velocity_trim", &S::velocity_trim,
+              "integral action on the walked speed: the command the footstep law gets");
     f.Invariant(
         "max_step_width_m", [](const S& s) { return s.max_step_width_m > s.min_step_width_m; },
         "must be larger than min_step_width_m");

@@ -98,6 +98,10 @@ void AddPushSwingAndHeadingColumns(std::vector<LogColumn>* c) {
   c->push_back(Column("heading", [](const LogRow& r) { return T(r).heading_rad; }));
   c->push_back(
       Column("cmd_yaw_rate", [](const LogRow& r) { return r.tick.command.yaw_rate_radps; }));
+  for (int axis = 0; axis < 2; ++axis) {
+    const std::string name = std::string("trim_v") + "xy"[axis];
+    c->push_back(Column(name, [axis](const LogRow& r) { return T(r).velocity_trim_H_mps(axis); }));
+  }
   c->push_back(Column("cmd_applied_yaw_rate",
                       [](const LogRow& r) { return T(r).command_applied.yaw_rate_radps; }));
   c->push_back(Column("stance_foot_yaw", [](const LogRow& r) {

@@ -68,6 +68,7 @@ std::string SummaryJson(const WalkSummary& summary) {
                     {"invalid_measurements_limit", control::kMaxConsecutiveInvalidMeasurements},
                     {"invalid_measurement_fault", c.invalid_measurement_fault},
                     {"command_clamps", c.command_clamps},
+                    {"velocity_trim_limits", c.velocity_trim_limits},
                     {"tick_overruns", summary.tick_overruns},
                     {"max_tick_ms", 1e3 * summary.max_tick_s}};
   const EstimationResult& e = summary.estimation;

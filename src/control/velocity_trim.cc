@@ -1,0 +1,55 @@
+#include "control/velocity_trim.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace lipwalk::control {
+
+namespace {
+
+Eigen::Vector2d HeadingToWorld(const Eigen::Vector2d& v_H, double heading_rad) {
+  const double c = std::cos(heading_rad);
+  const double s = std::sin(heading_rad);
+  return {c * v_H.x() - s * v_H.y(), s * v_H.x() + c * v_H.y()};
+}
+
+}  // namespace
+
+void VelocityTrim::Accumulate(const WalkCommand& applied, double heading_rad, double dt_s) {
+  commanded_W_ += HeadingToWorld({applied.vx_mps, applied.vy_mps}, heading_rad) * dt_s;
+  time_s_ += dt_s;
+}
+
+void VelocityTrim::OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad) {
+  const Touchdown now{com_W, commanded_W_, time_s_};
+  // The stride: from the touchdown before the last one to this one.
+  if (touchdowns_ >= 2 && settings_.gain_per_s > 0.0) {
+    const Touchdown& stride_start = last_[1];
+    const double stride_s = now.time_s - stride_start.time_s;
+    const double since_last_s = now.time_s - last_[0].time_s;
+    if (stride_s > 0.0) {
+      const Eigen::Vector2d error_W =
+          ((now.commanded_W - stride_start.commanded_W) - (now.com_W - stride_start.com_W)) /
+          stride_s;
+      const Eigen::Vector2d error_H = HeadingToWorld(error_W, -heading_rad);
+      bool at_limit = false;
+      for (int axis = 0; axis < 2; ++axis) {
+        const double wanted =
+            trim_H_mps_(axis) + settings_.gain_per_s * error_H(axis) * since_last_s;
+        trim_H_mps_(axis) = std::clamp(wanted, -settings_.limit_mps, settings_.limit_mps);
+        at_limit = at_limit || std::abs(wanted) >= settings_.limit_mps;
+      }
+      if (at_limit) ++limits_;
+    }
+  }
+  last_[1] = last_[0];
+  last_[0] = now;
+  ++touchdowns_;
+}
+
+WalkCommand VelocityTrim::Trimmed(const WalkCommand& applied) const {
+  return {applied.vx_mps + trim_H_mps_.x(), applied.vy_mps + trim_H_mps_.y(),
+          applied.yaw_rate_radps};
+}
+
+}  // namespace lipwalk::control
