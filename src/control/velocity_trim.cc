@@ -20,10 +20,10 @@ void VelocityTrim::Accumulate(const WalkCommand& applied, double heading_rad, do
   time_s_ += dt_s;
 }
 
-void VelocityTrim::OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad) {
+void VelocityTrim::OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad, bool learn) {
   const Touchdown now{com_W, commanded_W_, time_s_};
   // The stride: from the touchdown before the last one to this one.
-  if (touchdowns_ >= 2 && settings_.gain_per_s > 0.0) {
+  if (learn && touchdowns_ >= 2) {
     const Touchdown& stride_start = last_[1];
     const double stride_s = now.time_s - stride_start.time_s;
     const double since_last_s = now.time_s - last_[0].time_s;
@@ -31,11 +31,15 @@ void VelocityTrim::OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad)
       const Eigen::Vector2d error_W =
           ((now.commanded_W - stride_start.commanded_W) - (now.com_W - stride_start.com_W)) /
           stride_s;
-      const Eigen::Vector2d error_H = HeadingToWorld(error_W, -heading_rad);
+      // A stride error beyond the trim's bound is a push or a stumble the footstep law is
+      // recovering from, not a bias: it counts only up to the bound (no wind-up on it).
+      const Eigen::Vector2d error_H = HeadingToWorld(error_W, -heading_rad)
+                                          .cwiseMax(-settings_.limit_mps)
+                                          .cwiseMin(settings_.limit_mps);
       bool at_limit = false;
       for (int axis = 0; axis < 2; ++axis) {
         const double wanted =
-            trim_H_mps_(axis) + settings_.gain_per_s * error_H(axis) * since_last_s;
+            trim_H_mps_(axis) + settings_.gain_per_s[axis] * error_H(axis) * since_last_s;
         trim_H_mps_(axis) = std::clamp(wanted, -settings_.limit_mps, settings_.limit_mps);
         at_limit = at_limit || std::abs(wanted) >= settings_.limit_mps;
       }

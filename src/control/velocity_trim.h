@@ -6,7 +6,8 @@
 // the state at impact does not show). At each touchdown the stride's measured CoM displacement
 // (the last two steps, which cancels the step-to-step sway) is compared with the commanded one;
 // the difference, per second of stride, is integrated into a trim added to the applied
-// command the planner sees. Bounded by limit_mps per axis (touchdowns at the bound counted).
+// command the planner sees. Bounded by limit_mps per axis (touchdowns at the bound counted); a
+// stride's error counts only up to that bound too (a push is not a bias).
 // Heading frame H: x along the commanded heading, z up; W the world frame.
 
 #include <Eigen/Core>
@@ -24,8 +25,9 @@ class VelocityTrim {
   // Every stepping tick: the commanded displacement grows by the applied velocity (heading
   // frame at `heading_rad`) over `dt_s`.
   void Accumulate(const WalkCommand& applied, double heading_rad, double dt_s);
-  // At each touchdown, the CoM where it is (world frame) and the commanded heading.
-  void OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad);
+  // At each touchdown, the CoM where it is (world frame) and the commanded heading; `learn`
+  // false: the touchdown is recorded, the trim held.
+  void OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad, bool learn = true);
 
   // The command the footstep law is given: applied + trim (the yaw rate untouched).
   WalkCommand Trimmed(const WalkCommand& applied) const;

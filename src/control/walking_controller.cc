@@ -122,7 +122,10 @@ void WalkingController::StartSwing() {
 void WalkingController::EndStep() {
   // The LIP state of the last tick is the measured pre-impact state of the step that ends.
   footsteps_.OnTouchdown(lip_.states(), gait_.stance());
-  trim_.OnTouchdown(kinematics_.com_position_W().head<2>(), command_.heading_rad());
+  // The start-up's and a stop's transients are not a bias: the trim learns only while the
+  // command is followed.
+  trim_.OnTouchdown(kinematics_.com_position_W().head<2>(), command_.heading_rad(),
+                    following_command_);
   gait_.SwitchStance(settings_.gait.NominalStepTime_s(command_.applied().vx_mps));
   swing_contact_s_ = 0.0;
   // The new stance sole, where it really is: the ground's reference (a foothold once settled).
@@ -208,8 +211,8 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   }
   const double time_s = measurement.time_s - start_time_s_;
   const double walk_start_s = settings_.gait.stand_s + settings_.gait.step_in_place_s;
-  command_.Update(command, time_s >= walk_start_s && !gait_.stop_requested(), gait_.stepping(),
-                  dt_s);
+  following_command_ = time_s >= walk_start_s && !gait_.stop_requested();
+  command_.Update(command, following_command_, gait_.stepping(), dt_s);
 
   if (gait_.MaybeStartStepping(time_s,
                                settings_.gait.NominalStepTime_s(command_.applied().vx_mps))) {

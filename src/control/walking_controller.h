@@ -158,6 +158,7 @@ class WalkingController {
   bool foothold_pending_ = false;  // the new stance sole becomes a foothold once settled
 
   bool started_ = false;
+  bool following_command_ = false;  // past the start-up and not stopping
   double start_time_s_ = 0.0;
   double last_measurement_time_s_ = 0.0;
   Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();

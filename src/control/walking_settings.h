@@ -236,15 +236,15 @@ struct PlaneAdaptation {
 // integrated at gain_per_s, is added to the command the footstep law gets. Off by default; on
 // Digit v3 (docs/digit_v3.md, "The stance knee's damping and the speed trim").
 struct VelocityTrimSettings {
-  double gain_per_s = 0.0;  // 0: off
-  double limit_mps = 0.1;   // bound on |trim| per axis
+  std::array<double, 2> gain_per_s{0.0, 0.0};  // (x, y) in the heading frame; 0: off
+  double limit_mps = 0.1;                      // bound on |trim| per axis
 
   template <class Fields>
   static void Describe(Fields& f) {
     using S = VelocityTrimSettings;
     f.Flow();
-    f.Number("gain_per_s", &S::gain_per_s, Closed(0.0, 5.0),
-             "integral gain on the stride's speed error (0: off)");
+    f.Numbers("gain_per_s", &S::gain_per_s, Closed(0.0, 5.0),
+              "(forward, sideways) integral gains on the stride's speed error (0: off)");
     f.Number("limit_mps", &S::limit_mps, Closed(0.0, 0.5), "bound on the trim, per axis");
   }
 };

@@ -39,7 +39,7 @@ struct Walker {
 
 VelocityTrimSettings Trim(double gain_per_s, double limit_mps) {
   VelocityTrimSettings settings;
-  settings.gain_per_s = gain_per_s;
+  settings.gain_per_s = {gain_per_s, gain_per_s};
   settings.limit_mps = limit_mps;
   return settings;
 }
@@ -89,6 +89,23 @@ TEST(VelocityTrimTest, TheTrimIsBoundedAndEveryTouchdownAtTheBoundIsCounted) {
   walker.Walk(&trim, {0.0, 0.0, 0.0}, Eigen::Vector2d::Zero(), 200);
   EXPECT_NEAR(trim.trim_H_mps().x(), 0.0, 1e-6);
   EXPECT_EQ(trim.limits(), at_bound + 1);  // the first stride still saw the biased steps
+}
+
+TEST(VelocityTrimTest, TouchdownsThatDoNotLearnHoldTheTrim) {
+  VelocityTrim trim(Trim(0.3, 0.1));
+  Walker walker;
+  walker.Walk(&trim, {0.5, 0.0, 0.0}, Eigen::Vector2d(0.04, 0.0), 40);
+  const Eigen::Vector2d learned = trim.trim_H_mps();
+  ASSERT_LT(learned.x(), -0.01);
+  // Held: a walker far off its command moves the CoM, not the trim.
+  for (int step = 0; step < 20; ++step) {
+    for (int tick = 0; tick < kTicksPerStep; ++tick) {
+      trim.Accumulate({0.5, 0.0, 0.0}, 0.0, kPeriod_s);
+      walker.com_W.x() += 0.2 * kPeriod_s;
+    }
+    trim.OnTouchdown(walker.com_W, 0.0, false);
+  }
+  EXPECT_EQ(trim.trim_H_mps(), learned);
 }
 
 TEST(VelocityTrimTest, GainZeroIsOff) {
