@@ -260,8 +260,8 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // (docs/digit_v3.md, "The stance knee's damping and the speed trim").
   // With it the robot crept 5 mm/s in place and walked 7 % fast, at a zero pre-impact error: the
   // speed trim removes that.
-  // Forward only: a sideways trim while turning in place (the CoM circles 6 cm at 0.5 rad/s)
-  // made it fall on 2 of 4 seeds, without it none.
+  // Forward only: turning in place the CoM circles (6 cm at 0.5 rad/s), a sideways trim fought
+  // that and fell on 2 of 8 seeds there (forward only: 1 of 8).
   config.footstep.velocity_trim.gain_per_s = {0.3, 0.0};
   // Nearly as tall as the stand (CoM 0.952 m): a bent knee saturates (231 N m) in stance.
   config.gait.com_height_m = 0.97;
