@@ -1,22 +1,14 @@
 #include "control/velocity_trim.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
 namespace lipwalk::control {
 
-namespace {
-
-Eigen::Vector2d HeadingToWorld(const Eigen::Vector2d& v_H, double heading_rad) {
-  const double c = std::cos(heading_rad);
-  const double s = std::sin(heading_rad);
-  return {c * v_H.x() - s * v_H.y(), s * v_H.x() + c * v_H.y()};
-}
-
-}  // namespace
-
 void VelocityTrim::Accumulate(const WalkCommand& applied, double heading_rad, double dt_s) {
-  commanded_W_ += HeadingToWorld({applied.vx_mps, applied.vy_mps}, heading_rad) * dt_s;
+  commanded_W_ +=
+      Eigen::Rotation2Dd(heading_rad) * Eigen::Vector2d(applied.vx_mps, applied.vy_mps) * dt_s;
   time_s_ += dt_s;
 }
 
@@ -33,7 +25,7 @@ void VelocityTrim::OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad,
           stride_s;
       // A stride error beyond the trim's bound is a push or a stumble the footstep law is
       // recovering from, not a bias: it counts only up to the bound (no wind-up on it).
-      const Eigen::Vector2d error_H = HeadingToWorld(error_W, -heading_rad)
+      const Eigen::Vector2d error_H = (Eigen::Rotation2Dd(-heading_rad) * error_W)
                                           .cwiseMax(-settings_.limit_mps)
                                           .cwiseMin(settings_.limit_mps);
       bool at_limit = false;

@@ -119,13 +119,13 @@ void WalkingController::StartSwing() {
                          gait_.swing_duration_s());
 }
 
-void WalkingController::EndStep() {
+void WalkingController::EndStep(bool following_command) {
   // The LIP state of the last tick is the measured pre-impact state of the step that ends.
   footsteps_.OnTouchdown(lip_.states(), gait_.stance());
   // The start-up's and a stop's transients are not a bias: the trim learns only while the
   // command is followed.
   trim_.OnTouchdown(kinematics_.com_position_W().head<2>(), command_.heading_rad(),
-                    following_command_);
+                    following_command);
   gait_.SwitchStance(settings_.gait.NominalStepTime_s(command_.applied().vx_mps));
   swing_contact_s_ = 0.0;
   // The new stance sole, where it really is: the ground's reference (a foothold once settled).
@@ -211,8 +211,8 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
   }
   const double time_s = measurement.time_s - start_time_s_;
   const double walk_start_s = settings_.gait.stand_s + settings_.gait.step_in_place_s;
-  following_command_ = time_s >= walk_start_s && !gait_.stop_requested();
-  command_.Update(command, following_command_, gait_.stepping(), dt_s);
+  const bool following_command = time_s >= walk_start_s && !gait_.stop_requested();
+  command_.Update(command, following_command, gait_.stepping(), dt_s);
 
   if (gait_.MaybeStartStepping(time_s,
                                settings_.gait.NominalStepTime_s(command_.applied().vx_mps))) {
@@ -225,7 +225,7 @@ const TorqueCommand& WalkingController::Step(const Measurement& measurement,
         foot_contact_[static_cast<int>(gait_.swing())] ? swing_contact_s_ + dt_s : 0.0;
     if (gait_.AdvanceStep(foot_contact_[static_cast<int>(gait_.swing())], SwingContactIsEarly(),
                           dt_s)) {
-      EndStep();
+      EndStep(following_command);
     }
     if (foothold_pending_ && gait_.time_since_touchdown_s() >= settings_.ground.foothold_delay_s) {
       foothold_pending_ = false;

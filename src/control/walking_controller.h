@@ -114,7 +114,8 @@ class WalkingController {
   const TorqueCommand& HandleInvalidMeasurement(const Measurement& measurement);
   void Start();
   void StartSwing();
-  void EndStep();
+  // `following_command`: past the start-up and not stopping (the speed trim learns only then).
+  void EndStep(bool following_command);
   void PlanStep();
   // The step time the LIP plans for: gait.planned_touchdown_phase of the nominal T.
   double PlannedStepTime_s() const {
@@ -158,7 +159,6 @@ class WalkingController {
   bool foothold_pending_ = false;  // the new stance sole becomes a foothold once settled
 
   bool started_ = false;
-  bool following_command_ = false;  // past the start-up and not stopping
   double start_time_s_ = 0.0;
   double last_measurement_time_s_ = 0.0;
   Eigen::Vector3d stand_com_W_ = Eigen::Vector3d::Zero();
