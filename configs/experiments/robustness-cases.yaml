@@ -2,7 +2,8 @@
 # group (nominal, mismatch or terrain), a label for the report, and `set`: configuration keys
 # applied on top of robustness.yaml (and any --set), as in a configuration file. They change the
 # simulated world only (the world: section; sim.model for the terrain scene, a path relative to
-# the lipwalk data folder). Each case runs with the frontal regulator on and off.
+# the lipwalk data folder), but for sensor-noise, whose estimator is configured for its noisier
+# sensors as a robot's would be. Each case runs with the frontal regulator on and off.
 cases:
   - name: nominal
     group: nominal
@@ -20,11 +21,15 @@ cases:
       world: {friction: 0.5}
   - name: sensor-noise
     group: mismatch
-    label: "sensor noise beyond the default sensors: encoders 1e-3 rad, joint rates 1e-2 rad/s, IMU tilt 5e-3 rad, gyro 1e-2 rad/s (Gaussian, per tick)"
+    label: "sensor noise beyond the default sensors: encoders 1e-3 rad, joint rates 1e-2 rad/s, IMU tilt 5e-3 rad, gyro 1e-2 rad/s (Gaussian, per tick); the estimator told its joint rates' noise (0.6 rad/s)"
     set:
       world:
         sensors: {encoder_noise_rad: 1e-3, joint_velocity_noise_radps: 1e-2,
                   imu_tilt_noise_rad: 5e-3, gyro_noise_radps: 1e-2}
+      # Encoders differentiated at 1 kHz through the sensors' 1 ms low pass: 1e-3 rad of noise
+      # is 1e-3 / (sqrt(3) x 1 ms) = 0.58 rad/s on the rates. An estimator not told so trusts the
+      # legs' odometry 8 times too much and the robot fell within 2 s (both robots).
+      estimation: {joint_rate_noise_radps: 0.6}
   - name: latency-2ms
     group: mismatch
     label: "actuation latency 2 ms"

@@ -266,6 +266,9 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // Nearly as tall as the stand (CoM 0.952 m): a bent knee saturates (231 N m) in stance.
   config.gait.com_height_m = 0.97;
   config.gait.swing_clearance_m = 0.07;
+  // Sideways at 0.5 m/s the fixed 0.22 m width leaves the narrow step 0.08 m (at the feet's
+  // bound): 3 of 12 walks fell (sim.seed 1-6, both ways); keeping it 0.12 wide, 1 of 12.
+  config.gait.min_narrow_step_width_m = 0.12;
   config.gait.touchdown_min_phase = 0.85;
   // Its steps switch at 0.85-0.9 T: planned at T it walked 10 % fast (0.55 m/s for 0.5); at 0.85
   // it crept forward in place (0.2-0.44 m in 60 s); 0.92 walks 0.538 and drifts 0.08-0.15 m.

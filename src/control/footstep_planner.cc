@@ -91,8 +91,9 @@ void FootstepPlanner::Plan(const LipPlaneStates& lip, robot::Side stance,
                            const WalkCommand& applied, const StepClock& clock) {
   const lip::Side lip_stance = ToLipSide(stance);
   sagittal_law_ = lip::SagittalFootstepLaw::Make(params_, applied.vx_mps, sagittal_K_);
-  frontal_law_ =
-      lip::FrontalFootstepLaw::Make(params_, applied.vy_mps, gait_.step_width_m, frontal_K_);
+  frontal_law_ = lip::FrontalFootstepLaw::Make(
+      params_, applied.vy_mps, gait_.NominalStepWidth_m(applied.vy_mps, params_.step_time_s),
+      frontal_K_);
   plan_.x_star = sagittal_law_.x_star;
   plan_.y_star = frontal_law_.Target(lip_stance);
 

@@ -61,6 +61,9 @@ struct StepTimingSettings {
 struct GaitSettings {
   double step_time_s = 0.3;
   double step_width_m = 0.22;
+  // Walking sideways the two widths are w +- |vy| T: the narrow one shrinks with the speed. The
+  // nominal width w grows so that the narrow step stays at least this wide (0: w is fixed).
+  double min_narrow_step_width_m = 0.0;
   double com_height_m = 0.95;  // LIP z0
   double swing_clearance_m = 0.09;
   double landing_depth_m = 0.003;  // the swing target ends this far below the stance foot
@@ -87,6 +90,11 @@ struct GaitSettings {
   double arm_swing_rad_per_m = 2.0;
   StepTimingSettings timing;
 
+  // The nominal width w of the frontal orbit at lateral speed `vy_mps` and step time `step_s`.
+  double NominalStepWidth_m(double vy_mps, double step_s) const {
+    return std::max(step_width_m, min_narrow_step_width_m + std::abs(vy_mps) * step_s);
+  }
+
   // The nominal duration of a step started at applied forward speed `vx_mps`.
   double NominalStepTime_s(double vx_mps) const {
     const double shortened = step_time_s - timing.shortening_s_per_mps * std::abs(vx_mps);
@@ -100,6 +108,8 @@ struct GaitSettings {
     f.Number("step_time_s", &S::step_time_s, Closed(0.2, 0.6), "step duration T");
     f.Number("step_width_m", &S::step_width_m, Closed(0.1, 0.4), "nominal step width");
     f.Number("com_height_m", &S::com_height_m, Closed(0.6, 1.1), "LIP height z0");
+    f.Number("min_narrow_step_width_m", &S::min_narrow_step_width_m, Closed(0.0, 0.3),
+             "walking sideways the nominal width grows to keep the narrow step this wide");
     f.Number("swing_clearance_m", &S::swing_clearance_m, Closed(0.02, 0.25),
              "swing apex above the higher of lift-off and landing");
     f.Number("landing_depth_m", &S::landing_depth_m, Closed(0.0, 0.03),

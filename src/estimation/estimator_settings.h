@@ -38,6 +38,10 @@ struct EstimatorSettings {
   // its sole centre at that rate times half the foot's length.
   double leg_odometry_noise_mps = 0.05;
   double foot_half_length_m = 0.1;
+  // The noise of the joint rates the estimator is given (std per joint, white): through the
+  // leg's Jacobian it adds to each foot's odometry noise. Encoders differentiated at 1 kHz make
+  // it large (1e-3 rad of encoder noise: ~0.8 rad/s); 0 takes the rates as exact.
+  double joint_rate_noise_radps = 0.0;
   // A foot's odometry is used once it has been in contact this long (the impact passes).
   double odometry_settle_s = 0.01;
   // How much older the odometry is than the accelerometer: joint rates differentiated from
@@ -68,6 +72,8 @@ struct EstimatorSettings {
              "filter's leg odometry velocity noise, std");
     f.Number("foot_half_length_m", &S::foot_half_length_m, Closed(0.0, 0.5),
              "odometry noise += the foot's tilting rate x this");
+    f.Number("joint_rate_noise_radps", &S::joint_rate_noise_radps, Closed(0.0, 10.0),
+             "noise of the joint rates, std: odometry noise += it through the leg's Jacobian");
     f.Number("odometry_settle_s", &S::odometry_settle_s, Closed(0.0, 0.2),
              "a foot's odometry is used this long after its touchdown");
     f.Number("odometry_delay_s", &S::odometry_delay_s, Closed(0.0, 0.01),

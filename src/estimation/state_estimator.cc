@@ -106,7 +106,15 @@ const StateEstimate& StateEstimator::Update(const control::Measurement& m) {
     const Eigen::Vector3d foot_rate_W = jacobian.bottomRows<3>() * qvel_;
     const Eigen::Vector3d odometry_W = qvel_.head<3>() - foot_velocity_W;
     const double rolling_mps = foot_rate_W.head<2>().norm() * settings_.foot_half_length_m;
-    const double sigma_mps = std::hypot(settings_.leg_odometry_noise_mps, rolling_mps);
+    double sigma_mps = std::hypot(settings_.leg_odometry_noise_mps, rolling_mps);
+    if (settings_.joint_rate_noise_radps > 0.0) {
+      // Each joint's rate noise moves the sole by its Jacobian column: the trace of J S J^T
+      // shared over the three axes (the odometry's noise is one isotropic sigma).
+      const double joints_mps = settings_.joint_rate_noise_radps *
+                                jacobian.topRows<3>().rightCols(model_->nv() - 6).norm() /
+                                std::sqrt(3.0);
+      sigma_mps = std::hypot(sigma_mps, joints_mps);
+    }
     if (!filter_.Correct(odometry_W, sigma_mps, settings_.odometry_delay_s,
                          settings_.odometry_gate_chi2)) {
       ++odometry_rejections_;

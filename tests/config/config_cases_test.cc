@@ -19,6 +19,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// sensor-noise also tells the estimator its joint rates' noise, as a robot's would be configured.
 TEST(ConfigCases, ShippedRobustnessCasesVaryTheWorldOnly) {
   const std::string path =
       (DataDir() / "configs" / "experiments" / "robustness-cases.yaml").string();
@@ -42,6 +43,10 @@ TEST(ConfigCases, ShippedRobustnessCasesVaryTheWorldOnly) {
     WalkConfig restored = varied;
     restored.world = base.world;
     restored.sim.model = base.sim.model;
+    if (c.name == "sensor-noise") {
+      EXPECT_GT(varied.estimation.joint_rate_noise_radps, 0.0);
+      restored.estimation.joint_rate_noise_radps = base.estimation.joint_rate_noise_radps;
+    }
     EXPECT_EQ(restored, base);
   }
   EXPECT_EQ(names.size(), cases.size());

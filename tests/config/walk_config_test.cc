@@ -600,13 +600,15 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
   const auto error = [&](const std::string& assignment) {
     return ErrorOf([&] { ApplyOverride(c, assignment, "--set"); });
   };
-  EXPECT_EQ(error("gait.step_tme_s=0.3"),
-            "--set: gait.step_tme_s: unknown key (did you mean step_time_s?); the keys of gait "
-            "are: step_time_s, step_width_m, com_height_m, swing_clearance_m, landing_depth_m, "
-            "touchdown_min_phase, late_touchdown_phase, planned_touchdown_phase, "
-            "swing_target_freeze_phase, "
-            "swing_horizontal_finish_phase, stand_s, "
-            "step_in_place_s, turn_lookahead_steps, arm_swing_rad_per_m, timing");
+  EXPECT_EQ(
+      error("gait.step_tme_s=0.3"),
+      "--set: gait.step_tme_s: unknown key (did you mean step_time_s?); the keys of gait "
+      "are: step_time_s, step_width_m, com_height_m, min_narrow_step_width_m, swing_clearance_m, "
+      "landing_depth_m, "
+      "touchdown_min_phase, late_touchdown_phase, planned_touchdown_phase, "
+      "swing_target_freeze_phase, "
+      "swing_horizontal_finish_phase, stand_s, "
+      "step_in_place_s, turn_lookahead_steps, arm_swing_rad_per_m, timing");
   EXPECT_EQ(error("sim.duration_s=abc"), "--set: sim.duration_s: expected a number, got \"abc\"");
   EXPECT_EQ(error("sim.duration_s=0"), "--set: sim.duration_s: 0 is out of range (0, 3600]");
   EXPECT_EQ(error("gait"), "--set: expected key.path=value, got \"gait\"");

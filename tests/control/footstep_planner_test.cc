@@ -6,8 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <random>
+#include <utility>
 
 #include "lip/footstep_controller.h"
 
@@ -114,6 +116,50 @@ TEST(FootstepPlannerTest, StepsNeverCrossAndClampsAreCounted) {
   // The right foot lands to the right of the left one, at least the minimum width.
   EXPECT_LE(planner.plan().u_y_m, -settings.footstep.min_step_width_m);
   EXPECT_EQ(planner.clamps(), 1);
+}
+
+// On the frontal orbit (the pre-impact state at its target), the step the planner takes on each
+// stance at lateral speed vy: the two add up to 2 vy T whatever the width.
+std::pair<double, double> OrbitStepsY(const WalkingSettings& settings, double vy_mps) {
+  std::mt19937_64 rng(7);
+  FootstepPlanner planner(settings, rng);
+  std::pair<double, double> steps;
+  for (const Side stance : {Side::kLeft, Side::kRight}) {
+    LipPlaneStates lip;
+    planner.Plan(lip, stance, WalkCommand{0.0, vy_mps, 0.0}, AtPhase(0.1));
+    lip.y_pre = planner.plan().y_star;
+    planner.Plan(lip, stance, WalkCommand{0.0, vy_mps, 0.0}, AtPhase(0.1));
+    (stance == Side::kLeft ? steps.first : steps.second) = planner.plan().u_y_m;
+  }
+  return steps;
+}
+
+TEST(FootstepPlannerTest, WalkingSidewaysTheNarrowStepKeepsItsWidth) {
+  WalkingSettings settings;
+  settings.footstep.frontal.adapt = false;
+  settings.footstep.sagittal.adapt = false;
+  const double T = settings.gait.step_time_s;
+  WalkingSettings kept = settings;
+  kept.gait.min_narrow_step_width_m = 0.12;
+  for (const double vy : {0.0, 0.1, 0.3, 0.5, -0.5}) {
+    SCOPED_TRACE(vy);
+    const auto [fixed_on_left, fixed_on_right] = OrbitStepsY(settings, vy);
+    const auto [on_left, on_right] = OrbitStepsY(kept, vy);
+    // The kept orbit walks vy (the right foot lands on a left stance, the left on a right one),
+    // its narrow step at least the kept width.
+    EXPECT_NEAR(on_left + on_right, 2.0 * vy * T, 1e-9);
+    EXPECT_GE(std::min(-on_left, on_right), kept.gait.min_narrow_step_width_m - 1e-9);
+    if (settings.gait.step_width_m - std::abs(vy) * T >= kept.gait.min_narrow_step_width_m) {
+      // The fixed width already leaves the narrow step that wide: nothing changes.
+      EXPECT_EQ(on_left, fixed_on_left);
+      EXPECT_EQ(on_right, fixed_on_right);
+    } else {
+      // At 0.5 m/s the fixed width's narrow step is 0.07 m, clamped at the feet's 0.08 bound:
+      // that orbit no longer walks vy.
+      EXPECT_LT(std::min(-fixed_on_left, fixed_on_right), kept.gait.min_narrow_step_width_m);
+      EXPECT_GT(std::abs(fixed_on_left + fixed_on_right - 2.0 * vy * T), 1e-3);
+    }
+  }
 }
 
 TEST(FootstepPlannerTest, APushedStepIsRetimedInsteadOfClampedWithTimingAdaptation) {

@@ -1,7 +1,8 @@
 // The onboard estimator by property: standing still reads zero velocity (and finds the
 // accelerometer's bias), a pure rotation of the torso over pinned feet reads no translation, a
-// known base trajectory is tracked, contact follows the leg load with its hysteresis, the
-// truth kind needs an oracle, and an update allocates nothing.
+// known base trajectory is tracked (also on noisy joint rates, weighed by their noise), contact
+// follows the leg load with its hysteresis, the truth kind needs an oracle, and an update allocates
+// nothing.
 
 #include "estimation/state_estimator.h"
 
@@ -99,34 +100,77 @@ TEST(StateEstimatorTest, APureRotationReadsNoTranslation) {
   EXPECT_LT(worst_velocity, 0.02 * worst_foot_relative_speed);
 }
 
-// The base sways sideways and bobs over the pinned feet: the estimate tracks its velocity and
-// its position.
+// The base sways sideways and bobs over the pinned feet, starting at rest: x(t) = A (1 - cos(w t))
+// per axis.
+const Eigen::Vector3d kSwayAmplitude_m(0.02, 0.05, 0.02);
+BasePose Sway(const FeetPinnedReplay& replay, double t) {
+  const Eigen::Vector3d omega(2.0 * M_PI * 0.7, 2.0 * M_PI * 1.0, 2.0 * M_PI * 1.3);
+  BasePose pose = AtRest(replay);
+  for (int i = 0; i < 3; ++i) {
+    const double a = kSwayAmplitude_m(i), w = omega(i);
+    pose.position_W(i) += a * (1.0 - std::cos(w * t));
+    pose.velocity_W(i) = a * w * std::sin(w * t);
+    pose.acceleration_W(i) = a * w * w * std::cos(w * t);
+  }
+  return pose;
+}
+
+// The estimate tracks the sway's velocity and position.
 TEST(StateEstimatorTest, AKnownTrajectoryIsTracked) {
   FeetPinnedReplay replay;
   StateEstimator estimator(Model(), EstimatorKind::kOnboard, EstimatorSettings{}, nullptr);
-  const Eigen::Vector3d amplitude_m(0.02, 0.05, 0.02);
-  const Eigen::Vector3d omega(2.0 * M_PI * 0.7, 2.0 * M_PI * 1.0, 2.0 * M_PI * 1.3);
   double error_sq = 0.0, speed_sq = 0.0;
   Eigen::Vector3d position_offset = Eigen::Vector3d::Zero();
   for (int k = 0; k < 4000; ++k) {
     const double t = k * kDt;
-    BasePose pose = AtRest(replay);
-    for (int i = 0; i < 3; ++i) {
-      // Starting at rest: x(t) = A (1 - cos(w t)).
-      pose.position_W(i) += amplitude_m(i) * (1.0 - std::cos(omega(i) * t));
-      pose.velocity_W(i) = amplitude_m(i) * omega(i) * std::sin(omega(i) * t);
-      pose.acceleration_W(i) = amplitude_m(i) * omega(i) * omega(i) * std::cos(omega(i) * t);
-    }
+    const BasePose pose = Sway(replay, t);
     const StateEstimate& e = estimator.Update(replay.At(t, pose));
     if (k == 0) position_offset = e.position_W - pose.position_W;
     error_sq += (e.linear_velocity_W - pose.velocity_W).squaredNorm();
     speed_sq += pose.velocity_W.squaredNorm();
     if (k == 3999) {
       EXPECT_LT((e.position_W - position_offset - pose.position_W).norm(),
-                0.05 * amplitude_m.norm());
+                0.05 * kSwayAmplitude_m.norm());
     }
   }
   EXPECT_LT(std::sqrt(error_sq / speed_sq), 0.02) << "relative velocity RMSE";
+}
+
+// Joint rates as noisy as 1e-3 rad encoders differentiated at 1 kHz give (0.6 rad/s): an
+// estimator told that noise weighs the legs' odometry by it and tracks the swaying base several
+// times better than one that takes the rates as exact.
+double SwayVelocityRmse(double assumed_rate_noise_radps, double rate_noise_radps) {
+  FeetPinnedReplay replay;
+  EstimatorSettings settings;
+  settings.joint_rate_noise_radps = assumed_rate_noise_radps;
+  // The contact estimate differentiates the rates: at the default 5 ms low pass this noise
+  // flickers it over the pinned feet, which is not what is compared here.
+  settings.joint_acceleration_filter_s = 0.05;
+  StateEstimator estimator(Model(), EstimatorKind::kOnboard, settings, nullptr);
+  std::mt19937_64 rng(11);
+  std::normal_distribution<double> normal(0.0, rate_noise_radps);
+  double error_sq = 0.0;
+  int samples = 0;
+  for (int k = 0; k < 4000; ++k) {
+    const double t = k * kDt;
+    const BasePose pose = Sway(replay, t);
+    control::Measurement m = replay.At(t, pose);
+    for (int a = 0; a < control::kActuatorCount; ++a) m.joint_velocity_radps(a) += normal(rng);
+    const StateEstimate& e = estimator.Update(m);
+    if (t < 0.5) continue;
+    error_sq += (e.linear_velocity_W - pose.velocity_W).squaredNorm();
+    ++samples;
+  }
+  return std::sqrt(error_sq / samples);
+}
+
+TEST(StateEstimatorTest, NoisyJointRatesAreWeighedByTheirNoise) {
+  const double rate_noise_radps = 0.6;
+  const double told = SwayVelocityRmse(rate_noise_radps, rate_noise_radps);
+  const double untold = SwayVelocityRmse(0.0, rate_noise_radps);
+  EXPECT_LT(told, 0.5 * untold) << "told " << told << " m/s, untold " << untold << " m/s";
+  // The sway's speed is up to 0.31 m/s: the told estimate stays within a tenth of it.
+  EXPECT_LT(told, 0.03);
 }
 
 // The load estimate is the ground force the torques carry; contact switches at the thresholds.
