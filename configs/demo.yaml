@@ -99,7 +99,7 @@ footstep:                           # footstep controller
   max_step_length_m: 0.6            # bound on |u_x|; (0, 1]
   min_step_width_m: 0.08            # the swing foot lands at least this far to its side; [0, 0.3]
   max_step_width_m: 0.5             # bound on |u_y|; [0.1, 1]
-  velocity_trim: {gain_per_s: [0, 0], limit_mps: 0.1}  # integral action on the walked speed: the command the footstep law gets
+  velocity_trim: {gain_per_s: [0.3, 0], limit_mps: 0.1, max_yaw_rate_radps: 0.05}  # integral action on the walked speed: the command the footstep law gets
 regulator:                          # neural regulator of the footstep
   hidden_units: 24                  # neurons in the hidden layer; integer in [1, 64]
   learning_rate: 0.2                # normalized learning rate: fraction of the one-step least-squares correction; [0, 0.5]

@@ -259,10 +259,7 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // into a hop) and lateral walking lost the frontal state on some seeds
   // (docs/digit_v3.md, "The stance knee's damping and the speed trim").
   // With it the robot crept 5 mm/s in place and walked 7 % fast, at a zero pre-impact error: the
-  // speed trim removes that.
-  // Forward only: turning in place the CoM circles (6 cm at 0.5 rad/s), a sideways trim fought
-  // that and fell on 2 of 8 seeds there (forward only: 1 of 8).
-  config.footstep.velocity_trim.gain_per_s = {0.3, 0.0};
+  // speed trim (footstep.velocity_trim, forward, on both robots) removes that.
   // Nearly as tall as the stand (CoM 0.952 m): a bent knee saturates (231 N m) in stance.
   config.gait.com_height_m = 0.97;
   config.gait.swing_clearance_m = 0.07;

@@ -7,11 +7,16 @@
 // (the last two steps, which cancels the step-to-step sway) is compared with the commanded one;
 // the difference, per second of stride, is integrated into a trim added to the applied
 // command the planner sees. Bounded by limit_mps per axis (touchdowns at the bound counted); a
-// stride's error counts only up to that bound too (a push is not a bias).
+// stride's error counts only up to that bound too (a push is not a bias). It learns only on
+// steady straight strides: the applied velocity within kSteadyCommandRange_mps throughout (a
+// robot lags a ramped command: learning that, digit_like overshot and fell accelerating to 1.0
+// m/s) and the applied yaw rate within max_yaw_rate_radps (turning, the CoM circles the turn's
+// centre: Digit v3 in place at 0.5 rad/s moves 2.8 cm/s sideways, no bias of the gait either).
 // Heading frame H: x along the commanded heading, z up; W the world frame.
 
 #include <Eigen/Core>
 #include <array>
+#include <cmath>
 
 #include "control/command_shaper.h"
 #include "control/walking_settings.h"
@@ -39,11 +44,21 @@ class VelocityTrim {
     Eigen::Vector2d com_W = Eigen::Vector2d::Zero();
     Eigen::Vector2d commanded_W = Eigen::Vector2d::Zero();  // commanded displacement so far
     double time_s = 0.0;
+    // The step that ended here: its largest |applied yaw rate|, its applied velocity's range.
+    double max_yaw_rate_radps = 0.0;
+    Eigen::Vector2d min_command_H_mps = Eigen::Vector2d::Zero();
+    Eigen::Vector2d max_command_H_mps = Eigen::Vector2d::Zero();
   };
+  static constexpr double kSteadyCommandRange_mps = 0.02;
+  bool SteadyStraightStride(const Touchdown& now) const;
 
   VelocityTrimSettings settings_;
   Eigen::Vector2d commanded_W_ = Eigen::Vector2d::Zero();
   double time_s_ = 0.0;
+  // Since the latest touchdown: the largest |applied yaw rate|, the applied velocity's range.
+  double step_max_yaw_rate_radps_ = 0.0;
+  Eigen::Vector2d step_min_command_H_mps_ = Eigen::Vector2d::Constant(HUGE_VAL);
+  Eigen::Vector2d step_max_command_H_mps_ = Eigen::Vector2d::Constant(-HUGE_VAL);
   std::array<Touchdown, 2> last_{};  // [0]: the latest touchdown, [1]: the one before
   int touchdowns_ = 0;
   Eigen::Vector2d trim_H_mps_ = Eigen::Vector2d::Zero();

@@ -243,11 +243,14 @@ struct PlaneAdaptation {
 };
 
 // Integral action on the walked speed (control/velocity_trim.h): the stride's speed error,
-// integrated at gain_per_s, is added to the command the footstep law gets. Off by default; on
-// Digit v3 (docs/digit_v3.md, "The stance knee's damping and the speed trim").
+// integrated at gain_per_s, is added to the command the footstep law gets. Forward only: on
+// digit_like it cut the drift in place from 0.246 to 0.064 m in 60 s and the overspeed at 0.5
+// m/s from 5 % to 1 % (docs/tuning.md); sideways it fought the CoM's circle when Digit v3 turned
+// in place (docs/digit_v3.md, "The stance knee's damping and the speed trim").
 struct VelocityTrimSettings {
-  std::array<double, 2> gain_per_s{0.0, 0.0};  // (x, y) in the heading frame; 0: off
+  std::array<double, 2> gain_per_s{0.3, 0.0};  // (x, y) in the heading frame; 0: off
   double limit_mps = 0.1;                      // bound on |trim| per axis
+  double max_yaw_rate_radps = 0.05;            // learns on strides turning no faster
 
   template <class Fields>
   static void Describe(Fields& f) {
@@ -256,6 +259,8 @@ struct VelocityTrimSettings {
     f.Numbers("gain_per_s", &S::gain_per_s, Closed(0.0, 5.0),
               "(forward, sideways) integral gains on the stride's speed error (0: off)");
     f.Number("limit_mps", &S::limit_mps, Closed(0.0, 0.5), "bound on the trim, per axis");
+    f.Number("max_yaw_rate_radps", &S::max_yaw_rate_radps, Closed(0.0, 1.0),
+             "learns only on strides whose applied yaw rate stays within this");
   }
 };
 

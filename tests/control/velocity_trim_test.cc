@@ -1,6 +1,7 @@
 // The speed trim against a stand-in walker that walks the command it is given plus a bias: the
-// trim converges to minus the bias (in the heading frame, whatever the heading), stays zero when
-// the walker walks the command, is bounded and counted at its bound, and is off at gain 0.
+// trim converges to minus the bias (in the heading frame, whatever the heading), learns on
+// steady straight strides only, stays zero when the walker walks the command, is bounded and
+// counted at its bound, and is off at gain 0.
 
 #include "control/velocity_trim.h"
 
@@ -60,7 +61,9 @@ TEST(VelocityTrimTest, ABiasedWalkerIsTrimmedToTheCommandedSpeed) {
 }
 
 TEST(VelocityTrimTest, TheTrimIsInTheHeadingFrameWhileTurning) {
-  VelocityTrim trim(Trim(0.3, 0.1));
+  VelocityTrimSettings settings = Trim(0.3, 0.1);
+  settings.max_yaw_rate_radps = 1.0;  // learning while turning, to check the frames
+  VelocityTrim trim(settings);
   Walker walker;
   walker.heading_rad = 1.2;
   const Eigen::Vector2d bias_H(-0.03, 0.01);
@@ -68,6 +71,39 @@ TEST(VelocityTrimTest, TheTrimIsInTheHeadingFrameWhileTurning) {
   // The heading turned 30 rad; a world-frame integrator would have averaged the bias away.
   EXPECT_NEAR(trim.trim_H_mps().x(), -bias_H.x(), 2e-3);
   EXPECT_NEAR(trim.trim_H_mps().y(), -bias_H.y(), 2e-3);
+}
+
+// By default a stride that turns is not learned from (a real CoM circles the turn's centre); the
+// trim learned on straight strides is held through it, and learning resumes once a whole stride
+// is straight again.
+TEST(VelocityTrimTest, TurningStridesAreNotLearnedFrom) {
+  VelocityTrim trim(Trim(0.3, 0.1));
+  Walker walker;
+  const Eigen::Vector2d bias_H(0.04, -0.02);
+  walker.Walk(&trim, {0.5, 0.0, 0.3}, bias_H, 100);
+  EXPECT_EQ(trim.trim_H_mps().norm(), 0.0);
+  walker.Walk(&trim, {0.5, 0.0, 0.0}, bias_H, 1);  // its stride's first step still turned
+  EXPECT_EQ(trim.trim_H_mps().norm(), 0.0);
+  walker.Walk(&trim, {0.5, 0.0, 0.0}, bias_H, 1);  // a whole straight stride
+  EXPECT_GT(trim.trim_H_mps().norm(), 0.0);
+  walker.Walk(&trim, {0.5, 0.0, 0.0}, bias_H, 400);
+  const Eigen::Vector2d learned_H = trim.trim_H_mps();
+  EXPECT_NEAR(learned_H.x(), -bias_H.x(), 1e-6);
+  walker.Walk(&trim, {0.5, 0.0, 0.3}, bias_H, 100);
+  EXPECT_EQ(trim.trim_H_mps(), learned_H);
+}
+
+// Nor a stride whose applied command changes (a ramp the robot lags): only steady strides count.
+TEST(VelocityTrimTest, RampedStridesAreNotLearnedFrom) {
+  VelocityTrim trim(Trim(0.3, 0.1));
+  Walker walker;
+  const Eigen::Vector2d bias_H(0.04, -0.02);
+  for (int step = 0; step <= 20; ++step) {
+    walker.Walk(&trim, {0.05 * step, 0.0, 0.0}, bias_H, 1);  // 0.2 m/s^2
+  }
+  EXPECT_EQ(trim.trim_H_mps().norm(), 0.0);
+  walker.Walk(&trim, {1.0, 0.0, 0.0}, bias_H, 2);  // the first whole stride at 1.0 m/s
+  EXPECT_GT(trim.trim_H_mps().norm(), 0.0);
 }
 
 TEST(VelocityTrimTest, AWalkerThatWalksTheCommandIsNotTrimmed) {

@@ -193,9 +193,13 @@ TEST(WalkRunnerTest, LqrFootstepGainWalksTheCommandedSpeed) {
 // the full paper profile: 0.095 / 0.168 / 0.205 m/s without it for 0.15 / 0.25 / 0.3, with it
 // 0.154 / 0.260 / 0.313.
 TEST(WalkRunnerTest, SagittalAdaptationReducesTheSteadySpeedError) {
-  control::WalkingSettings without;
+  // The speed trim off in both: it removes the template's undershoot too (its own test is
+  // tests/control/velocity_trim_test.cc).
+  control::WalkingSettings with;
+  with.footstep.velocity_trim.gain_per_s = {0.0, 0.0};
+  control::WalkingSettings without = with;
   without.footstep.sagittal.adapt = false;
-  const WalkSummary adapted = RunWalk(Scenario(20.0, 0.3, 0.0), {}, {});
+  const WalkSummary adapted = RunWalk(Scenario(20.0, 0.3, 0.0), with, {});
   const WalkSummary template_only = RunWalk(Scenario(20.0, 0.3, 0.0), without, {});
   ASSERT_FALSE(adapted.fell) << "fell at " << adapted.fall_time_s;
   ASSERT_FALSE(template_only.fell) << "fell at " << template_only.fall_time_s;
