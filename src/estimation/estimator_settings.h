@@ -40,7 +40,7 @@ struct EstimatorSettings {
   double foot_half_length_m = 0.1;
   // The noise of the joint rates the estimator is given (std per joint, white): through the
   // leg's Jacobian it adds to each foot's odometry noise. Encoders differentiated at 1 kHz make
-  // it large (1e-3 rad of encoder noise: ~0.8 rad/s); 0 takes the rates as exact.
+  // it large (1e-3 rad of encoder noise: 0.58 rad/s); 0 takes the rates as exact.
   double joint_rate_noise_radps = 0.0;
   // A foot's odometry is used once it has been in contact this long (the impact passes).
   double odometry_settle_s = 0.01;

@@ -218,7 +218,9 @@ TEST(StateEstimatorTest, TruthNeedsAnOracleAndRobotNeedsItsEstimate) {
 
 TEST(StateEstimatorTest, AnUpdateAllocatesNothing) {
   FeetPinnedReplay replay;
-  StateEstimator estimator(Model(), EstimatorKind::kOnboard, EstimatorSettings{}, nullptr);
+  EstimatorSettings settings;
+  settings.joint_rate_noise_radps = 0.6;  // its Jacobian term included
+  StateEstimator estimator(Model(), EstimatorKind::kOnboard, settings, nullptr);
   // The load falls to none: contact switches off on the way.
   std::vector<control::Measurement> measurements;
   for (int k = 0; k < 100; ++k) {
