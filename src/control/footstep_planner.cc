@@ -20,7 +20,8 @@ FootstepPlanner::FootstepPlanner(const WalkingSettings& settings, std::mt19937_6
       footstep_(settings.footstep),
       params_{settings.gait.com_height_m, settings.gait.step_time_s},
       sagittal_law_(lip::SagittalFootstepLaw::Make(params_, 0.0)),
-      frontal_law_(lip::FrontalFootstepLaw::Make(params_, 0.0, settings.gait.step_width_m)),
+      frontal_law_(lip::FrontalFootstepLaw::Make(
+          params_, 0.0, settings.gait.NominalStepWidth_m(0.0, settings.gait.step_time_s))),
       sagittal_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false},
       frontal_{adaptation::NeuralRegulator(settings.regulator, rng), {}, {}, false} {
   const adaptation::Hidden zero = adaptation::Hidden::Zero(settings.regulator.hidden_units);

@@ -10,32 +10,31 @@ void VelocityTrim::Accumulate(const WalkCommand& applied, double heading_rad, do
   commanded_W_ +=
       Eigen::Rotation2Dd(heading_rad) * Eigen::Vector2d(applied.vx_mps, applied.vy_mps) * dt_s;
   time_s_ += dt_s;
-  step_max_yaw_rate_radps_ = std::max(step_max_yaw_rate_radps_, std::abs(applied.yaw_rate_radps));
+  step_.Add(applied);
+}
+
+void VelocityTrim::CommandRange::Add(const WalkCommand& applied) {
+  max_yaw_rate_radps = std::max(max_yaw_rate_radps, std::abs(applied.yaw_rate_radps));
   const Eigen::Vector2d command_H(applied.vx_mps, applied.vy_mps);
-  step_min_command_H_mps_ = step_min_command_H_mps_.cwiseMin(command_H);
-  step_max_command_H_mps_ = step_max_command_H_mps_.cwiseMax(command_H);
+  min_H_mps = min_H_mps.cwiseMin(command_H);
+  max_H_mps = max_H_mps.cwiseMax(command_H);
+}
+
+VelocityTrim::CommandRange VelocityTrim::CommandRange::Merged(const CommandRange& other) const {
+  return {std::max(max_yaw_rate_radps, other.max_yaw_rate_radps),
+          min_H_mps.cwiseMin(other.min_H_mps), max_H_mps.cwiseMax(other.max_H_mps)};
 }
 
 bool VelocityTrim::SteadyStraightStride(const Touchdown& now) const {
-  const Touchdown& first_step = last_[0];
-  const double range_mps = (now.max_command_H_mps.cwiseMax(first_step.max_command_H_mps) -
-                            now.min_command_H_mps.cwiseMin(first_step.min_command_H_mps))
-                               .maxCoeff();
-  return range_mps <= kSteadyCommandRange_mps &&
-         std::max(now.max_yaw_rate_radps, first_step.max_yaw_rate_radps) <=
-             settings_.max_yaw_rate_radps;
+  // The stride's two steps: the one that ended at the latest touchdown and this one.
+  const CommandRange stride = now.step.Merged(last_[0].step);
+  return stride.VelocitySpread_mps() <= kSteadyCommandRange_mps &&
+         stride.max_yaw_rate_radps <= settings_.max_yaw_rate_radps;
 }
 
 void VelocityTrim::OnTouchdown(const Eigen::Vector2d& com_W, double heading_rad, bool learn) {
-  const Touchdown now{com_W,
-                      commanded_W_,
-                      time_s_,
-                      step_max_yaw_rate_radps_,
-                      step_min_command_H_mps_,
-                      step_max_command_H_mps_};
-  step_max_yaw_rate_radps_ = 0.0;
-  step_min_command_H_mps_.setConstant(HUGE_VAL);
-  step_max_command_H_mps_.setConstant(-HUGE_VAL);
+  const Touchdown now{com_W, commanded_W_, time_s_, step_};
+  step_ = CommandRange{};
   // The stride: from the touchdown before the last one to this one (its two steps).
   if (learn && touchdowns_ >= 2 && SteadyStraightStride(now)) {
     const Touchdown& stride_start = last_[1];

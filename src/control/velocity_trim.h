@@ -40,14 +40,22 @@ class VelocityTrim {
   int limits() const { return limits_; }
 
  private:
+  // What a step's applied command did: its largest |yaw rate| and its velocity's range (heading
+  // frame); empty until a tick is added.
+  struct CommandRange {
+    double max_yaw_rate_radps = 0.0;
+    Eigen::Vector2d min_H_mps = Eigen::Vector2d::Constant(HUGE_VAL);
+    Eigen::Vector2d max_H_mps = Eigen::Vector2d::Constant(-HUGE_VAL);
+
+    void Add(const WalkCommand& applied);
+    CommandRange Merged(const CommandRange& other) const;
+    double VelocitySpread_mps() const { return (max_H_mps - min_H_mps).maxCoeff(); }
+  };
   struct Touchdown {
     Eigen::Vector2d com_W = Eigen::Vector2d::Zero();
     Eigen::Vector2d commanded_W = Eigen::Vector2d::Zero();  // commanded displacement so far
     double time_s = 0.0;
-    // The step that ended here: its largest |applied yaw rate|, its applied velocity's range.
-    double max_yaw_rate_radps = 0.0;
-    Eigen::Vector2d min_command_H_mps = Eigen::Vector2d::Zero();
-    Eigen::Vector2d max_command_H_mps = Eigen::Vector2d::Zero();
+    CommandRange step;  // the step that ended here
   };
   static constexpr double kSteadyCommandRange_mps = 0.02;
   bool SteadyStraightStride(const Touchdown& now) const;
@@ -55,10 +63,7 @@ class VelocityTrim {
   VelocityTrimSettings settings_;
   Eigen::Vector2d commanded_W_ = Eigen::Vector2d::Zero();
   double time_s_ = 0.0;
-  // Since the latest touchdown: the largest |applied yaw rate|, the applied velocity's range.
-  double step_max_yaw_rate_radps_ = 0.0;
-  Eigen::Vector2d step_min_command_H_mps_ = Eigen::Vector2d::Constant(HUGE_VAL);
-  Eigen::Vector2d step_max_command_H_mps_ = Eigen::Vector2d::Constant(-HUGE_VAL);
+  CommandRange step_;                // since the latest touchdown
   std::array<Touchdown, 2> last_{};  // [0]: the latest touchdown, [1]: the one before
   int touchdowns_ = 0;
   Eigen::Vector2d trim_H_mps_ = Eigen::Vector2d::Zero();
