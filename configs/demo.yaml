@@ -70,6 +70,7 @@ gait:                               # step timing and geometry
   min_narrow_step_width_m: 0        # walking sideways the nominal width grows to keep the narrow step this wide; [0, 0.3]
   swing_clearance_m: 0.09           # swing apex above the higher of lift-off and landing; [0.02, 0.25]
   landing_depth_m: 0.003            # swing target below the stance foot; [0, 0.03]
+  landing_depth_m_per_mps: 0        # walking forward the swing target is this much deeper per m/s; [0, 0.03]
   touchdown_min_phase: 0.95         # earliest switch on contact, x the swing's duration (T); [0.3, 1]
   late_touchdown_phase: 1.3         # switch anyway, x the swing's duration (T); [1, 2]
   planned_touchdown_phase: 1        # the step's end the LIP plans for, x T; [0.5, 1]
@@ -81,7 +82,8 @@ gait:                               # step timing and geometry
   arm_swing_rad_per_m: 2            # shoulder pitch against the same-side leg, per metre of swing-foot lead; [0, 5]
   timing:                           # step duration: speed schedule and push adaptation
     adapt: true                     # end a step early or late when its placement would be clamped; true | false
-    shortening_s_per_mps: 0.03      # nominal step time = gait.step_time_s - this x |vx|; [0, 0.2]
+    shortening_s_per_mps: 0.03      # nominal step time = gait.step_time_s - this x vx, walking forward; [0, 0.2]
+    backward_shortening_s_per_mps: 0.03  # the same x |vx| walking backward; negative: longer steps; [-0.2, 0.2]
     min_step_time_s: 0.2            # shortest step (nominal and adapted); [0.1, 0.6]
     max_step_time_s: 0.4            # latest adapted end; [0.2, 1]
     min_time_to_touchdown_s: 0.05   # an adapted end is at least this far from now; [0, 0.2]

@@ -273,9 +273,15 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // Arm swing is not tuned on Digit v3 yet (its shoulder frames differ from digit_like's).
   config.gait.arm_swing_rad_per_m = 0.0;
   // Step-timing adaptation made Digit v3 drift 0.56 m in place and fall in the long walk
-  // (docs/step_timing.md): off until its gait is steadier; the speed schedule is not tried on it.
+  // (docs/step_timing.md): off until its gait is steadier.
   config.gait.timing.adapt = false;
-  config.gait.timing.shortening_s_per_mps = 0.0;
+  // Speed schedules (docs/digit_v3.md, "Forward 1.2 m/s, backward 0.6"): at 1 m/s the swing foot
+  // met the ground late and the gait hopped (both feet off the ground 13 % of the time, 6 of 6
+  // walks fell); a 2 cm deeper landing and 0.28 s steps there walk it (6 of 6). Backward the
+  // shorter steps hopped (29 % at -0.6 m/s): there the steps lengthen instead.
+  config.gait.landing_depth_m_per_mps = 0.017;
+  config.gait.timing.shortening_s_per_mps = 0.02;
+  config.gait.timing.backward_shortening_s_per_mps = -0.06;
   // The estimator stays `onboard` (the WalkConfig default): its leg-load contact solves the
   // closed chains (springs and rod forces) on Digit v3 (docs/estimation.md). A landing foot
   // often carries a quarter of the weight until the old one lifts: at 0.4 the step ran to its

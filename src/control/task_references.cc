@@ -23,9 +23,9 @@ Eigen::Quaterniond OnPlane(const Eigen::Quaterniond& level, const Eigen::Vector2
 }
 
 TaskReferences::TaskReferences(const GaitSettings& gait, const GroundSettings& ground)
-    : gait_(gait), ground_(ground) {
+    : gait_(gait), ground_(ground), landing_depth_m_(gait.landing_depth_m) {
   swing_.clearance_m = gait.swing_clearance_m;
-  swing_.landing_z_m = -gait.landing_depth_m;
+  swing_.landing_z_m = -landing_depth_m_;
   swing_.duration_s = gait.step_time_s;
 }
 
@@ -39,7 +39,7 @@ void TaskReferences::SetLanding(const Eigen::Vector3d& stance_foot_W, const Eige
   swing_.target_xy_W = stance_foot_W.head<2>() + R_WH * u_H;
   const double ground_z_m =
       stance_foot_W.z() + ground_slope_W.dot(swing_.target_xy_W - stance_foot_W.head<2>());
-  swing_.landing_z_m = ground_z_m - gait_.landing_depth_m;
+  swing_.landing_z_m = ground_z_m - landing_depth_m_;
   ground_slope_W_ = ground_slope_W;
   swing_target_W_ =
       Eigen::Vector3d(swing_.target_xy_W.x(), swing_.target_xy_W.y(), swing_.landing_z_m);

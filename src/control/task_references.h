@@ -25,6 +25,9 @@ class TaskReferences {
   void StartSwing(const Eigen::Vector3d& liftoff_W, double duration_s);
   // Timing adaptation moved the touchdown: the swing's path is stretched (or shortened) to it.
   void SetSwingDuration(double duration_s) { swing_.duration_s = duration_s; }
+  // How far below the ground the swing target ends (from the next SetLanding on).
+  void SetLandingDepth(double depth_m) { landing_depth_m_ = depth_m; }
+  double landing_depth_m() const { return landing_depth_m_; }
   // The landing point: `u_H` from the stance foot in the planning heading frame R_WH, on the
   // ground plane through the stance foot with gradient `ground_slope_W` (dz/dx, dz/dy).
   void SetLanding(const Eigen::Vector3d& stance_foot_W, const Eigen::Matrix2d& R_WH,
@@ -58,6 +61,7 @@ class TaskReferences {
   GroundSettings ground_;
   trajectory::SwingTrajectory swing_;
   Eigen::Vector2d ground_slope_W_ = Eigen::Vector2d::Zero();  // of the last SetLanding
+  double landing_depth_m_ = 0.0;
   Eigen::Vector3d swing_target_W_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d swing_reference_W_ = Eigen::Vector3d::Zero();
 };

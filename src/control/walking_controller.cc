@@ -144,7 +144,7 @@ bool WalkingController::SwingContactIsEarly() const {
     return false;
   }
   const double sole_z_m = kinematics_.site_pose(model_->sole_site(gait_.swing())).position_W.z();
-  return sole_z_m > references_.swing_target_W().z() + settings_.gait.landing_depth_m +
+  return sole_z_m > references_.swing_target_W().z() + references_.landing_depth_m() +
                         settings_.ground.early_contact_height_m;
 }
 
@@ -166,6 +166,7 @@ void WalkingController::PlanStep() {
     gait_.SetStepEnd(plan.step_end_s / planned);
     references_.SetSwingDuration(gait_.swing_duration_s());
   }
+  references_.SetLandingDepth(settings_.gait.LandingDepth_m(command_.applied().vx_mps));
   references_.SetLanding(lip.stance_foot_W, lip.R_WH, Eigen::Vector2d(plan.u_x_m, plan.u_y_m),
                          ground_.slope());
 }

@@ -29,6 +29,9 @@ struct StepTimingSettings {
   // below min_step_time_s. 0.03 walked 1.0 and -0.9 m/s from stepping in place on 4 seeds each
   // (0: 0.9 and -0.6; 0.05 and 0.1 fell on some: docs/step_timing.md).
   double shortening_s_per_mps = 0.03;
+  // The same walking backward, per m/s of -vx; negative lengthens the step: Digit v3 hopped
+  // backward on short steps (both feet off the ground 29 % of the time at -0.6 m/s, T 0.29 s).
+  double backward_shortening_s_per_mps = 0.03;
   double min_step_time_s = 0.2;
   double max_step_time_s = 0.4;  // with adapt: the latest end
   // With adapt: the end is never moved nearer than this to now (the swing must still get there).
@@ -43,7 +46,9 @@ struct StepTimingSettings {
     using S = StepTimingSettings;
     f.Flag("adapt", &S::adapt, "end a step early or late when its placement would be clamped");
     f.Number("shortening_s_per_mps", &S::shortening_s_per_mps, Closed(0.0, 0.2),
-             "nominal step time = gait.step_time_s - this x |vx|");
+             "nominal step time = gait.step_time_s - this x vx, walking forward");
+    f.Number("backward_shortening_s_per_mps", &S::backward_shortening_s_per_mps, Closed(-0.2, 0.2),
+             "the same x |vx| walking backward; negative: longer steps");
     f.Number("min_step_time_s", &S::min_step_time_s, Closed(0.1, 0.6),
              "shortest step (nominal and adapted)");
     f.Number("max_step_time_s", &S::max_step_time_s, Closed(0.2, 1.0), "latest adapted end");
@@ -67,6 +72,9 @@ struct GaitSettings {
   double com_height_m = 0.95;  // LIP z0
   double swing_clearance_m = 0.09;
   double landing_depth_m = 0.003;  // the swing target ends this far below the stance foot
+  // Deeper at forward speed: at 1 m/s Digit v3's swing foot met the ground late and the gait
+  // hopped (both feet off the ground 13 % of the time); backward a deeper target hopped instead.
+  double landing_depth_m_per_mps = 0.0;
   // Waits for the swing foot to finish its motion: switching at the first contact (~0.83 T)
   // landed every step short, a constant mismatch the deadbeat law turns into a speed error.
   double touchdown_min_phase = 0.95;
@@ -95,11 +103,23 @@ struct GaitSettings {
     return std::max(step_width_m, min_narrow_step_width_m + std::abs(vy_mps) * step_s);
   }
 
-  // The nominal duration of a step started at applied forward speed `vx_mps`.
+  // How far below the stance foot the swing target ends at applied forward speed `vx_mps`.
+  double LandingDepth_m(double vx_mps) const {
+    return landing_depth_m + landing_depth_m_per_mps * std::max(vx_mps, 0.0);
+  }
+
+  // Whether the step time follows the speed (timing.*shortening_s_per_mps).
+  bool StepTimeScheduled() const {
+    return timing.shortening_s_per_mps > 0.0 || timing.backward_shortening_s_per_mps != 0.0;
+  }
+
+  // The nominal duration of a step started at applied forward speed `vx_mps`, within
+  // [timing.min_step_time_s, timing.max_step_time_s] when scheduled.
   double NominalStepTime_s(double vx_mps) const {
-    const double shortened = step_time_s - timing.shortening_s_per_mps * std::abs(vx_mps);
-    return timing.shortening_s_per_mps > 0.0 ? std::max(shortened, timing.min_step_time_s)
-                                             : step_time_s;
+    if (!StepTimeScheduled()) return step_time_s;
+    const double shortening_s = vx_mps >= 0.0 ? timing.shortening_s_per_mps * vx_mps
+                                              : timing.backward_shortening_s_per_mps * -vx_mps;
+    return std::clamp(step_time_s - shortening_s, timing.min_step_time_s, timing.max_step_time_s);
   }
 
   template <class Fields>
@@ -114,6 +134,8 @@ struct GaitSettings {
              "swing apex above the higher of lift-off and landing");
     f.Number("landing_depth_m", &S::landing_depth_m, Closed(0.0, 0.03),
              "swing target below the stance foot");
+    f.Number("landing_depth_m_per_mps", &S::landing_depth_m_per_mps, Closed(0.0, 0.03),
+             "walking forward the swing target is this much deeper per m/s");
     f.Number("touchdown_min_phase", &S::touchdown_min_phase, Closed(0.3, 1.0),
              "earliest switch on contact, x the swing's duration (T)");
     f.Number("late_touchdown_phase", &S::late_touchdown_phase, Closed(1.0, 2.0),
@@ -135,12 +157,12 @@ struct GaitSettings {
     f.Invariant(
         "step_time_s",
         [](const S& s) {
-          const bool used = s.timing.adapt || s.timing.shortening_s_per_mps > 0.0;
+          const bool used = s.timing.adapt || s.StepTimeScheduled();
           return !used || (s.timing.min_step_time_s <= s.step_time_s &&
                            s.step_time_s <= s.timing.max_step_time_s);
         },
         "must lie in [timing.min_step_time_s, timing.max_step_time_s] when timing.adapt or "
-        "timing.shortening_s_per_mps is set");
+        "timing.shortening_s_per_mps or backward_shortening_s_per_mps is set");
   }
 };
 

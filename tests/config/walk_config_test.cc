@@ -581,13 +581,15 @@ TEST(ApplyOverride, TheStepTimeMustLieInTheTimingWindowWhenTimingIsUsed) {
   WalkConfig c;
   ApplyOverride(c, "gait.timing.adapt=false", "--set");
   ApplyOverride(c, "gait.timing.shortening_s_per_mps=0", "--set");
+  ApplyOverride(c, "gait.timing.backward_shortening_s_per_mps=0", "--set");
   ApplyOverride(c, "gait.step_time_s=0.5", "--set");  // timing off: any step time
   ApplyOverride(c, "gait.step_time_s=0.3", "--set");
   ApplyOverride(c, "gait.timing.adapt=true", "--set");
   const WalkConfig before = c;
   EXPECT_EQ(ErrorOf([&] { ApplyOverride(c, "gait.step_time_s=0.5", "--set"); }),
             "--set: gait.step_time_s: must lie in [timing.min_step_time_s, timing.max_step_time_s] "
-            "when timing.adapt or timing.shortening_s_per_mps is set (got 0.5)");
+            "when timing.adapt or timing.shortening_s_per_mps or backward_shortening_s_per_mps "
+            "is set (got 0.5)");
   EXPECT_EQ(c, before);
   EXPECT_EQ(ErrorOf([&] { ApplyOverride(c, "gait.timing.max_step_time_s=0.2", "--set"); }),
             "--set: gait.timing.max_step_time_s: must be larger than min_step_time_s (got 0.2)");
@@ -604,7 +606,7 @@ TEST(ApplyOverride, RejectsBadAssignmentsAndLeavesTheConfigUnchanged) {
       error("gait.step_tme_s=0.3"),
       "--set: gait.step_tme_s: unknown key (did you mean step_time_s?); the keys of gait "
       "are: step_time_s, step_width_m, com_height_m, min_narrow_step_width_m, swing_clearance_m, "
-      "landing_depth_m, "
+      "landing_depth_m, landing_depth_m_per_mps, "
       "touchdown_min_phase, late_touchdown_phase, planned_touchdown_phase, "
       "swing_target_freeze_phase, "
       "swing_horizontal_finish_phase, stand_s, "

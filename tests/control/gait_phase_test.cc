@@ -116,13 +116,36 @@ TEST(GaitPhaseTest, EachStepHasItsOwnDurationAndAnAdaptedEndIsCounted) {
 TEST(GaitSettingsTest, TheNominalStepShortensWithSpeedDownToItsMinimum) {
   GaitSettings gait;
   gait.timing.shortening_s_per_mps = 0.0;
+  gait.timing.backward_shortening_s_per_mps = 0.0;
   EXPECT_EQ(gait.NominalStepTime_s(1.5), gait.step_time_s);  // no schedule: always T
+  EXPECT_EQ(gait.NominalStepTime_s(-1.5), gait.step_time_s);
   gait.timing.shortening_s_per_mps = 0.05;
+  gait.timing.backward_shortening_s_per_mps = 0.05;
   gait.timing.min_step_time_s = 0.24;
   EXPECT_EQ(gait.NominalStepTime_s(0.0), gait.step_time_s);
   EXPECT_NEAR(gait.NominalStepTime_s(1.0), gait.step_time_s - 0.05, 1e-15);
   EXPECT_NEAR(gait.NominalStepTime_s(-1.0), gait.step_time_s - 0.05, 1e-15);  // backward too
   EXPECT_EQ(gait.NominalStepTime_s(2.0), 0.24);
+}
+
+TEST(GaitSettingsTest, BackwardStepsCanLengthenUpToTheLatestEnd) {
+  GaitSettings gait;
+  gait.timing.shortening_s_per_mps = 0.0;
+  gait.timing.backward_shortening_s_per_mps = -0.1;  // longer steps backward, forward untouched
+  gait.timing.max_step_time_s = 0.36;
+  EXPECT_EQ(gait.NominalStepTime_s(1.0), gait.step_time_s);
+  EXPECT_NEAR(gait.NominalStepTime_s(-0.5), gait.step_time_s + 0.05, 1e-15);
+  EXPECT_EQ(gait.NominalStepTime_s(-1.0), 0.36);  // held at timing.max_step_time_s
+}
+
+TEST(GaitSettingsTest, TheLandingDeepensWithForwardSpeedOnly) {
+  GaitSettings gait;
+  EXPECT_EQ(gait.LandingDepth_m(1.0), gait.landing_depth_m);  // no schedule: always the depth
+  gait.landing_depth_m_per_mps = 0.017;
+  EXPECT_EQ(gait.LandingDepth_m(0.0), gait.landing_depth_m);
+  EXPECT_NEAR(gait.LandingDepth_m(1.0), gait.landing_depth_m + 0.017, 1e-15);
+  EXPECT_NEAR(gait.LandingDepth_m(0.5), gait.landing_depth_m + 0.0085, 1e-15);
+  EXPECT_EQ(gait.LandingDepth_m(-1.0), gait.landing_depth_m);  // not backward
 }
 
 TEST(GaitPhaseTest, AStopEndsThreeStepsAfterTheCommandIsZero) {

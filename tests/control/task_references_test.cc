@@ -53,6 +53,20 @@ TEST(TaskReferencesTest, TheSwingFootGoesFromLiftOffToTheLandingPoint) {
   EXPECT_EQ(references.swing_reference_W(), targets.swing_position_W);
 }
 
+TEST(TaskReferencesTest, TheLandingDepthSetIsWhereTheSwingEnds) {
+  const GaitSettings gait;
+  TaskReferences references(gait);
+  EXPECT_EQ(references.landing_depth_m(), gait.landing_depth_m);
+  references.StartSwing(Eigen::Vector3d::Zero(), gait.step_time_s);
+  const Eigen::Vector3d stance_W(0.0, 0.1, 0.02);
+  references.SetLandingDepth(0.02);
+  references.SetLanding(stance_W, Eigen::Matrix2d::Identity(), Eigen::Vector2d(0.3, -0.22));
+  EXPECT_DOUBLE_EQ(references.swing_target_W().z(), stance_W.z() - 0.02);
+  ik::IkTargets targets;
+  references.FillStepping(StateAt(gait.step_time_s), 0.0, 0.0, &targets);
+  EXPECT_NEAR(targets.swing_position_W.z(), stance_W.z() - 0.02, 1e-12);
+}
+
 TEST(TaskReferencesTest, TheSwingApexIsTheClearance) {
   const GaitSettings gait;
   TaskReferences references(gait);

@@ -137,6 +137,28 @@ TEST(WalkingControllerTest, TheLipPlansTheStepToItsPlannedTouchdown) {
   }
 }
 
+// gait.landing_depth_m_per_mps: the swing target sinks with the applied forward speed only.
+TEST(WalkingControllerTest, TheLandingIsDeeperWalkingForward) {
+  const auto swing_target_z = [](double depth_per_mps, double vx_mps) {
+    std::mt19937_64 rng(7);
+    WalkingSettings settings = Onboard();
+    settings.gait.step_in_place_s = 0.0;
+    settings.gait.landing_depth_m_per_mps = depth_per_mps;
+    WalkingController controller(Model(), settings, rng);
+    Measurement m = StandingMeasurement(0.0);
+    const int ticks = static_cast<int>(std::lround((settings.gait.stand_s + 0.2) / 0.001));
+    for (int tick = 0; tick <= ticks; ++tick) {
+      m.time_s = tick * 0.001;
+      controller.Step(m, WalkCommand{vx_mps, 0.0, 0.0});
+    }
+    EXPECT_EQ(controller.telemetry().mode, GaitMode::kStepping);
+    EXPECT_DOUBLE_EQ(controller.telemetry().command_applied.vx_mps, vx_mps);
+    return controller.telemetry().swing_target_W.z();
+  };
+  EXPECT_NEAR(swing_target_z(0.03, 0.05) - swing_target_z(0.0, 0.05), -0.03 * 0.05, 1e-12);
+  EXPECT_EQ(swing_target_z(0.03, -0.05), swing_target_z(0.0, -0.05));
+}
+
 TEST(WalkingControllerTest, ATickAllocatesNothingOnTheHeap) {
   // Both gain kinds: with the speed schedule the step time changes while the command ramps, and
   // the gains (an LQR solve for lqr) are remade in the tick at the next step's start.
