@@ -15,8 +15,7 @@
 # fault); its defaults are the world as modelled, seen through Digit-like sensors (quantized
 # encoders, a noisy and biased IMU, 1 ms latency: docs/estimation.md). The controller walks on
 # `estimator:` (onboard: its own state estimate from those sensors). Terrains other than flat
-# need sim.model:
-# models/scene_terrain.xml, e.g.
+# need sim.model: models/scene_terrain.xml (Digit v3: models/scene_terrain_digit_v3.xml), e.g.
 #   world:
 #     terrain: {kind: slope, slope_deg: 10.0, start_x_m: 1.0}      # + uphill along +x
 #     terrain: {kind: cross_slope, slope_deg: 5.0, start_x_m: 1.0} # + rises toward +y

@@ -287,7 +287,7 @@ int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
   for (const config::ConfigCase& c : cases) {
     for (int i = 0; i < trials; ++i) {
       config::WalkConfig walk_config = base_config;
-      config::ApplyCase(c, cases_path.string(), walk_config);
+      ApplyExperimentCase(c, cases_path.string(), walk_config);
       walk_config.sim.seed = base_config.sim.seed + static_cast<std::uint64_t>(i);
       walk_config.world.terrain.start_x_m += start_offsets_m[static_cast<std::size_t>(i)];
       if (options.quick) {

@@ -41,7 +41,22 @@ std::vector<EnvelopeDirection> EnvelopeDirections(bool quick) {
   };
 }
 
+// The shipped experiment files name digit_like's terrain scene; a Digit v3 walk gets its own.
+void UseTheRobotsTerrainScene(config::WalkConfig& walk_config) {
+  if (walk_config.robot != robot::RobotKind::kDigitV3 || walk_config.sim.model.empty()) return;
+  std::error_code error;
+  if (fs::equivalent(walk_config.sim.model, DataDir() / "models" / "scene_terrain.xml", error)) {
+    walk_config.sim.model = (DataDir() / "models" / "scene_terrain_digit_v3.xml").string();
+  }
+}
+
 }  // namespace
+
+void ApplyExperimentCase(const config::ConfigCase& spec, const std::string& cases_path,
+                         config::WalkConfig& walk_config) {
+  config::ApplyCase(spec, cases_path, walk_config);
+  UseTheRobotsTerrainScene(walk_config);
+}
 
 config::WalkConfig LoadExperimentConfig(const std::string& path,
                                         const std::vector<std::string>& overrides) {
@@ -54,16 +69,19 @@ config::WalkConfig LoadExperimentConfig(const std::string& path,
   if (!walk_config.sim.model.empty() && fs::path(walk_config.sim.model).is_relative()) {
     walk_config.sim.model = (DataDir() / walk_config.sim.model).string();
   }
+  const std::string shipped_model = walk_config.sim.model;
   for (const std::string& assignment : overrides) {
     config::ApplyOverride(walk_config, assignment, "--set " + assignment);
   }
+  if (walk_config.sim.model == shipped_model)
+    UseTheRobotsTerrainScene(walk_config);  // not the user's
   return walk_config;
 }
 
 std::string CaseSceneRobotMismatch(const config::WalkConfig& base, const config::ConfigCase& spec,
                                    const std::string& cases_path) {
   config::WalkConfig walk_config = base;
-  config::ApplyCase(spec, cases_path, walk_config);
+  ApplyExperimentCase(spec, cases_path, walk_config);
   if (walk_config.sim.model.empty()) return "";  // the robot's own shipped scene
   const std::string path = sim::ScenePath(walk_config);
   const robot::RobotKind scene_robot = robot::RobotModel::Load(path).kind();
@@ -116,7 +134,7 @@ RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool qu
       if (quick) {
         config::ApplyOverride(walk_config, "sim.duration_s=12", "experiment robustness --quick");
       }
-      config::ApplyCase(plan.cases[k], cases_path.string(), walk_config);
+      ApplyExperimentCase(plan.cases[k], cases_path.string(), walk_config);
       plan.jobs.push_back({walk_config, walk_config});
       plan.case_runs.push_back({k, regulator});
     }

@@ -19,6 +19,12 @@ namespace lipwalk::app {
 config::WalkConfig LoadExperimentConfig(const std::string& path,
                                         const std::vector<std::string>& overrides);
 
+// An experiment's case applied to `walk_config` (config::ApplyCase), then the robot's own
+// terrain scene: the shipped files name digit_like's (models/scene_terrain.xml), and a Digit v3
+// walk gets models/scene_terrain_digit_v3.xml instead. LoadExperimentConfig does the same.
+void ApplyExperimentCase(const config::ConfigCase& spec, const std::string& cases_path,
+                         config::WalkConfig& walk_config);
+
 struct RobustnessPlan {
   config::WalkConfig push_base;  // robustness-push.yaml with the overrides
   sim::PushSweep sweep;
@@ -30,8 +36,8 @@ struct RobustnessPlan {
   };
   std::vector<CaseRun> case_runs;  // jobs[trials.size(), ...)
   std::vector<sim::WalkJob> jobs;
-  // Cases not run: their scene holds another robot than the configuration's (the terrain scene
-  // is digit_like's), with the reason.
+  // Cases not run: their scene holds another robot than the configuration's (a user's scene),
+  // with the reason.
   std::vector<std::pair<std::size_t, std::string>> skipped_cases;
 };
 

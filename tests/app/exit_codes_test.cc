@@ -214,11 +214,7 @@ INSTANTIATE_TEST_SUITE_P(
         ExitCase{"UnwritableOut", "experiment paper-velocity --quiet --out /proc/self", kBadInput,
                  "--out '/proc/self': cannot write in the folder"},
         ExitCase{"SweepUnwritableOut", "experiment envelope --quick --quiet --out /proc/self",
-                 kBadInput, "--out '/proc/self': cannot write in the folder"},
-        // The terrain scene is digit_like's: refused before the first walk, not at its load.
-        ExitCase{"TerrainSceneOfAnotherRobot",
-                 "experiment terrain --quick --quiet --set robot=digit_v3 --out {tmp}/t", kBadInput,
-                 "holds the robot digit_like, not digit_v3"}),
+                 kBadInput, "--out '/proc/self': cannot write in the folder"}),
     [](const auto& info) { return std::string(info.param.name); });
 
 // `report` writes into its DIR: a DIR holding a log.csv but closed to writing is bad input too.

@@ -324,6 +324,31 @@ TEST_F(DigitV3, StepTimeIsMeasured) {
   EXPECT_LT(median_us, 5000.0);  // only a sanity bound: the machine is shared
 }
 
+// models/scene_terrain_digit_v3.xml carries a copy of the stand keyframe: the same numbers, and
+// the same robot (so that a re-solved keyframe is copied there too).
+TEST_F(DigitV3, TheTerrainSceneStandsTheSameKeyframe) {
+  char error[1000] = "";
+  const std::string terrain_path = (DataDir() / "models" / "scene_terrain_digit_v3.xml").string();
+  mjModel* terrain = mj_loadXML(terrain_path.c_str(), nullptr, error, sizeof(error));
+  ASSERT_NE(terrain, nullptr) << error;
+  EXPECT_EQ(terrain->nq, m_->nq);
+  EXPECT_EQ(terrain->nu, m_->nu);
+  EXPECT_EQ(terrain->neq, m_->neq);
+  EXPECT_EQ(terrain->opt.timestep, m_->opt.timestep);
+  const int key = mj_name2id(m_, mjOBJ_KEY, "stand");
+  const int terrain_key = mj_name2id(terrain, mjOBJ_KEY, "stand");
+  ASSERT_GE(key, 0);
+  ASSERT_GE(terrain_key, 0);
+  for (int i = 0; i < m_->nq; ++i) {
+    EXPECT_EQ(terrain->key_qpos[terrain_key * terrain->nq + i], m_->key_qpos[key * m_->nq + i])
+        << "qpos[" << i << "]";
+  }
+  EXPECT_GE(mj_name2id(terrain, mjOBJ_GEOM, "terrain"), 0);
+  EXPECT_GE(mj_name2id(terrain, mjOBJ_GEOM, "terrain_level"), 0);
+  EXPECT_GE(mj_name2id(terrain, mjOBJ_GEOM, "terrain_shape"), 0);
+  mj_deleteModel(terrain);
+}
+
 TEST(DigitV3Keyframe, WriteNeedsTheMarkersAndRoundTrips) {
   const std::filesystem::path dir =
       std::filesystem::temp_directory_path() / ("lipwalk_digit_v3_" + std::to_string(::getpid()));
