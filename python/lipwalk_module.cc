@@ -361,8 +361,8 @@ py::list RobustnessCases(const std::vector<std::string>& overrides, bool quick) 
 }
 
 // The walks of `lipwalk experiment envelope [--quick]`.
-py::list EnvelopeCases(const std::vector<std::string>& overrides, bool quick) {
-  const app::EnvelopePlan plan = app::PlanEnvelope(overrides, quick);
+py::list EnvelopeCases(const std::vector<std::string>& overrides, bool quick, int trials) {
+  const app::EnvelopePlan plan = app::PlanEnvelope(overrides, quick, trials);
   const py::list configs = JobsToPython(plan.jobs);
   py::list cases;
   for (std::size_t k = 0; k < plan.runs.size(); ++k) {
@@ -373,12 +373,15 @@ py::list EnvelopeCases(const std::vector<std::string>& overrides, bool quick) {
     info["direction"] = direction.name;
     info["label"] = direction.label;
     info["level"] = run.level;
+    info["trial"] = run.trial;
+    info["command_start_s"] = run.command.t_s;
     info["cmd_vx_mps"] = run.command.vx_mps;
     info["cmd_vy_mps"] = run.command.vy_mps;
     info["cmd_yaw_rate_radps"] = run.command.yaw_rate_radps;
     info["hold_s"] = plan.hold_s;
     info["duration_s"] = plan.jobs[k].scenario.sim.duration_s;
-    cases.append(py::dict(py::arg("name") = direction.name + " " + std::to_string(run.level),
+    cases.append(py::dict(py::arg("name") = direction.name + " " + std::to_string(run.level) +
+                                            " trial " + std::to_string(run.trial),
                           py::arg("info") = info, py::arg("config") = configs[k]));
   }
   return cases;
@@ -428,7 +431,9 @@ PYBIND11_MODULE(_lipwalk, m) {
 
   m.def("walk", &python::Walk, py::arg("config"), py::arg("out_dir"));
   m.def("robustness_cases", &python::RobustnessCases, py::arg("overrides"), py::arg("quick"));
-  m.def("envelope_cases", &python::EnvelopeCases, py::arg("overrides"), py::arg("quick"));
+  m.def("envelope_cases", &python::EnvelopeCases, py::arg("overrides"), py::arg("quick"),
+        py::arg("trials"));
+  m.attr("ENVELOPE_TRIALS") = app::kEnvelopeTrials;
   m.def("log_columns", [] {
     py::list names;
     for (const sim::LogColumn& column : sim::LogColumns()) names.append(column.name);

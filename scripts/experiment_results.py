@@ -506,27 +506,39 @@ def envelope_error(run, axis):
     return None if mean is None else mean - cmd
 
 
+def mean_or_none(values):
+    values = [v for v in values if v is not None]
+    return sum(values) / len(values) if values else None
+
+
 def results_envelope(manifest):
     directions = {}
     for d in manifest["directions"]:
         name = d["name"]
         axis = ENVELOPE_AXES[name]
-        rows = sorted((r for r in manifest["runs"] if r["direction"] == name),
-                      key=lambda r: r["level"])
+        runs = [r for r in manifest["runs"] if r["direction"] == name]
         levels = []
-        for r in rows:
+        for level in sorted({r["level"] for r in runs}):
+            trials = sorted((r for r in runs if r["level"] == level), key=lambda r: r["trial"])
+            walked = [r for r in trials if not r["fell"]]
+            first = trials[0]
             levels.append({
-                "level": r["level"],
-                "command": {"vx_mps": r["cmd_vx_mps"], "vy_mps": r["cmd_vy_mps"],
-                            "yaw_rate_radps": r["cmd_yaw_rate_radps"]},
-                "fell": r["fell"], "fall_time_s": r["fall_time_s"],
-                "mean": {"vx_mps": r["mean_vx_mps"], "vy_mps": r["mean_vy_mps"],
-                         "yaw_rate_radps": r["mean_yaw_rate_radps"]},
-                "steady_error": envelope_error(r, axis),
-                "steady_error_vx_mps": envelope_error(r, "vx"),
-                "steady_error_vy_mps": envelope_error(r, "vy"),
+                "level": level,
+                "command": {"vx_mps": first["cmd_vx_mps"], "vy_mps": first["cmd_vy_mps"],
+                            "yaw_rate_radps": first["cmd_yaw_rate_radps"]},
+                "trials": len(trials), "walked": len(walked),
+                "fell": len(walked) < len(trials),
+                "fall_times_s": [r["fall_time_s"] for r in trials if r["fell"]],
+                "command_starts_s": [r["command_start_s"] for r in trials],
+                # Means over the trials that walked (None if none did).
+                "mean": {"vx_mps": mean_or_none(r["mean_vx_mps"] for r in walked),
+                         "vy_mps": mean_or_none(r["mean_vy_mps"] for r in walked),
+                         "yaw_rate_radps": mean_or_none(r["mean_yaw_rate_radps"] for r in walked)},
+                "steady_error": mean_or_none(envelope_error(r, axis) for r in walked),
+                "steady_error_vx_mps": mean_or_none(envelope_error(r, "vx") for r in walked),
+                "steady_error_vy_mps": mean_or_none(envelope_error(r, "vy") for r in walked),
             })
-        # The largest level walked with every smaller level walked too.
+        # The largest level every trial walked, with every smaller level walked by all too.
         largest = None
         for row in levels:
             if row["fell"]:
@@ -542,7 +554,8 @@ def results_envelope(manifest):
                 "steady_error_vy_mps": largest["steady_error_vy_mps"]},
             "first_fall": None if first_fall is None else {
                 "level": first_fall["level"], "command": first_fall["command"],
-                "fall_time_s": first_fall["fall_time_s"]},
+                "walked": first_fall["walked"], "trials": first_fall["trials"],
+                "fall_times_s": first_fall["fall_times_s"]},
             "max_abs_steady_error_up_to_largest": max(
                 (abs(row["steady_error"]) for row in levels
                  if largest and row["level"] <= largest["level"] and
@@ -550,6 +563,7 @@ def results_envelope(manifest):
             "levels": levels,
         }
     return {"quick": manifest["quick"], "hold_s": manifest["hold_s"],
+            "trials_per_level": manifest["trials_per_level"],
             "acceleration_limit_mps2": manifest["acceleration_limit_mps2"],
             "yaw_acceleration_limit_radps2": manifest["yaw_acceleration_limit_radps2"],
             "directions": directions}
@@ -565,45 +579,57 @@ def plot_envelope(results, out_path):
                "yaw rate (rad/s)"),
               ("turning at vx 0.5 m/s", ["turn-left-walking", "turn-right-walking"],
                "yaw_rate_radps", "yaw rate (rad/s)")]
+    trials = results["trials_per_level"]
     fig, axes = plt.subplots(2, 2, figsize=(10, 8))
     for ax, (title, names, key, label) in zip(axes.flat, panels):
         lo, hi = 0.0, 0.0
         for name in names:
             rows = results["directions"].get(name, {}).get("levels", [])
-            walked = [r for r in rows if not r["fell"] and r["mean"][key] is not None]
-            fell = [r for r in rows if r["fell"]]
-            ax.plot([r["command"][key] for r in walked], [r["mean"][key] for r in walked], "o-",
+            every = [r for r in rows if r["walked"] == r["trials"] and r["mean"][key] is not None]
+            some = [r for r in rows if 0 < r["walked"] < r["trials"] and
+                    r["mean"][key] is not None]
+            none = [r for r in rows if r["walked"] == 0]
+            ax.plot([r["command"][key] for r in every], [r["mean"][key] for r in every], "o-",
                     color="tab:blue", ms=4)
-            ax.plot([r["command"][key] for r in fell], [0.0] * len(fell), "x", color="tab:red",
+            ax.plot([r["command"][key] for r in some], [r["mean"][key] for r in some], "s",
+                    color="tab:orange", ms=6)
+            ax.plot([r["command"][key] for r in none], [0.0] * len(none), "x", color="tab:red",
                     ms=8, mew=2)
             for r in rows:
                 lo, hi = min(lo, r["command"][key]), max(hi, r["command"][key])
         ax.plot([lo, hi], [lo, hi], ":", color="gray", label="measured = command")
-        ax.plot([], [], "o-", color="tab:blue", label="walked 20 s: mean over the last 10 s")
-        ax.plot([], [], "x", color="tab:red", label="fell (drawn at 0)")
+        ax.plot([], [], "o-", color="tab:blue",
+                label=f"all {trials} walked 20 s: mean over the last 10 s")
+        if trials > 1:
+            ax.plot([], [], "s", color="tab:orange", label="some fell: mean of those that walked")
+        ax.plot([], [], "x", color="tab:red", label="all fell (drawn at 0)")
         ax.set_title(title, fontsize=10)
         ax.set_xlabel(f"command {label}")
         ax.set_ylabel(f"measured {label}")
         ax.grid(alpha=0.3)
         ax.legend(fontsize=7, loc="upper left")
-    fig.suptitle("Speed envelope: each command ramped to at the rate limit, then held", fontsize=11)
+    fig.suptitle("Speed envelope: each command ramped to at the rate limit, then held "
+                 f"({trials} start{'s' if trials > 1 else ''} a level)", fontsize=11)
     report.save_figure(plt, fig, out_path)
     return None
 
 
 def write_envelope_report(exp_dir, manifest, results):
+    trials = results["trials_per_level"]
     lines = ["# Experiment envelope", "", manifest["description"], "",
              f"Reproduce: `lipwalk experiment envelope --out DIR"
-             f"{' --quick' if results['quick'] else ''}` (configs/experiments/envelope.yaml; the "
+             f"{' --quick' if results['quick'] else f' --trials {trials}'}` "
+             f"(configs/experiments/envelope.yaml; the "
              f"results do not depend on --threads). Rate limits: "
              f"{results['acceleration_limit_mps2']} m/s^2, "
-             f"{results['yaw_acceleration_limit_radps2']} rad/s^2; hold {results['hold_s']} s.",
-             ""]
+             f"{results['yaw_acceleration_limit_radps2']} rad/s^2; hold {results['hold_s']} s; "
+             + (f"{trials} walks a level (trial k: the command starts k / {trials} of a step "
+                f"later, sim.seed + k)." if trials > 1 else "one walk a level."), ""]
     if results["quick"]:
         lines += ["**Quick version** (`--quick`): one level per direction, held 4 s; a smoke "
                   "test, not the envelope.", ""]
-    lines += ["| direction | largest command walked (all smaller too) | its steady error | "
-              "first fall |", "|---|---|---|---|"]
+    lines += ["| direction | largest command every trial walked (all smaller too) | its steady "
+              "error | first level with a fall |", "|---|---|---|---|"]
     for name, d in results["directions"].items():
         largest, fall = d["largest_walked"], d["first_fall"]
         if largest:
@@ -613,22 +639,26 @@ def write_envelope_report(exp_dir, manifest, results):
             error = f"{fmt(largest['steady_error'])} {d['unit']}"
         else:
             walked, error = "none", "-"
-        fell = (f"level {fmt(fall['level'], 2)} at {fmt(fall['fall_time_s'], 1)} s" if fall
+        fell = (f"level {fmt(fall['level'], 2)}: walked {fall['walked']}/{fall['trials']}, fell at "
+                f"{', '.join(fmt(t, 1) for t in fall['fall_times_s'])} s" if fall
                 else "none in the sweep")
         lines.append(f"| {name} ({md_escape(d['label'])}) | {walked} | {error} | {fell} |")
     lines += ["", "Steady error: mean over the last 10 s of the hold (heading frame for "
-              "velocities; the base's yaw rate) minus the command.", ""]
+              "velocities; the base's yaw rate) minus the command, averaged over the trials "
+              "that walked.", ""]
     lines += image(exp_dir, "plots/envelope.png", "measured vs commanded")
     if results.get("figure_note"):
         lines += [results["figure_note"], ""]
-    lines += ["## Every walk", "",
+    lines += ["## Every level", "",
               "Steady errors of the other velocity components are in `results.json`.", "",
-              "| direction | level | fell | steady error |", "|---|---|---|---|"]
+              "| direction | level | walked | falls at | steady error |", "|---|---|---|---|---|"]
     for name, d in results["directions"].items():
         for row in d["levels"]:
-            lines.append(f"| {name} | {fmt(row['level'], 2)} | "
-                         f"{'FELL at ' + fmt(row['fall_time_s'], 1) + ' s' if row['fell'] else 'no'}"
-                         f" | {fmt(row['steady_error']) + ' ' + d['unit'] if not row['fell'] else '-'} |")
+            falls = ", ".join(fmt(t, 1) + " s" for t in row["fall_times_s"]) or "-"
+            error = (fmt(row["steady_error"]) + " " + d["unit"]
+                     if row["steady_error"] is not None else "-")
+            lines.append(f"| {name} | {fmt(row['level'], 2)} | {row['walked']}/{row['trials']} | "
+                         f"{falls} | {error} |")
     lines += ["", "The numbers are in `results.json`; every walk is in `experiment.json`.", ""]
     with open(os.path.join(exp_dir, "report.md"), "w") as f:
         f.write("\n".join(lines))

@@ -84,11 +84,12 @@ def robustness_cases(quick=False, overrides=None):
     return list(_lipwalk.robustness_cases(_overrides(overrides), bool(quick)))
 
 
-def envelope_cases(quick=False, overrides=None):
-    """The walks of `lipwalk experiment envelope` (per direction and level), built by the same
-    code; quick: its --quick."""
+def envelope_cases(quick=False, overrides=None, trials=None):
+    """The walks of `lipwalk experiment envelope` (per direction, level and trial), built by the
+    same code; quick: its --quick; trials: its --trials (None: its default)."""
     from . import _overrides
-    return list(_lipwalk.envelope_cases(_overrides(overrides), bool(quick)))
+    trials = _lipwalk.ENVELOPE_TRIALS if trials is None else int(trials)
+    return list(_lipwalk.envelope_cases(_overrides(overrides), bool(quick), trials))
 
 
 def envelope_rows(results):
@@ -100,7 +101,8 @@ def envelope_rows(results):
         info, summary = result["info"], result["summary"]
         segment = summary["segments"][-1]
         rows.append({
-            "direction": info["direction"], "level": info["level"],
+            "direction": info["direction"], "level": info["level"], "trial": info["trial"],
+            "command_start_s": info["command_start_s"],
             "cmd_vx_mps": info["cmd_vx_mps"], "cmd_vy_mps": info["cmd_vy_mps"],
             "cmd_yaw_rate_radps": info["cmd_yaw_rate_radps"],
             "duration_s": info["duration_s"], "fell": summary["fell"],

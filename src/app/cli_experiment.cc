@@ -73,8 +73,9 @@ const std::vector<Experiment>& Experiments() {
       {"envelope",
        "Speed envelope: forward, backward, left, right, turning in place and turning while "
        "walking at 0.5 m/s; each command ramped to at the rate limit from stepping in place, "
-       "then held 20 s. Per direction: the largest command walked without a fall (every smaller "
-       "one too) and its steady error (mean over the last 10 s).",
+       "then held 20 s, from --trials starts a level (3) spread over a step. Per direction: the "
+       "largest command every trial walked without a fall (every smaller one too) and its steady "
+       "error (mean over the last 10 s).",
        {},
        {}},
       // Not a list of logged walks: hundreds of short ones, run by RunRobustness below.
@@ -112,13 +113,15 @@ const Experiment& FindExperiment(const std::string& name) {
                    "'; the experiments are: " + ExperimentNames());
 }
 
+constexpr int kTerrainTrials = 20;  // seeds per case
+
 struct ExperimentOptions {
   std::string name;
   std::string out_dir;  // empty: out/experiments/NAME
   std::vector<std::string> overrides;
   bool quiet = false;
   bool quick = false;  // robustness, envelope, terrain: a few walks only (the ctest's version)
-  int trials = 20;     // terrain: seeds per case
+  int trials = 0;      // terrain: seeds per case, envelope: walks per level; 0: the default
   int threads = 2;     // robustness, envelope: walks in parallel (the results do not depend on it)
 };
 
@@ -254,9 +257,6 @@ int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
   }
   const std::vector<config::ConfigCase> cases =
       config::LoadConfigCases(cases_path.string(), DataDir().string());
-  if (options.trials < 1) {
-    throw InputError("--trials " + std::to_string(options.trials) + ": expected at least 1");
-  }
   for (const config::ConfigCase& spec : cases) {  // before any walk: each would end the run
     const std::string mismatch = CaseSceneRobotMismatch(base_config, spec, cases_path.string());
     if (!mismatch.empty()) {
@@ -265,7 +265,7 @@ int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
   }
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
   const int threads = std::clamp(options.threads, 1, 2);
-  const int trials = options.quick ? 1 : options.trials;
+  const int trials = options.quick ? 1 : (options.trials > 0 ? options.trials : kTerrainTrials);
 
   // Trial i of every case walks with seed sim.seed + i (the sensor noise, the bumps) and the
   // terrain starting a seeded distance further (within one stride), so that the robot meets it
@@ -345,7 +345,8 @@ int RunTerrain(const Experiment& experiment, const ExperimentOptions& options) {
 // --- `lipwalk experiment envelope` ---------------------------------------------------------
 
 int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) {
-  const EnvelopePlan plan = PlanEnvelope(options.overrides, options.quick);
+  const EnvelopePlan plan = PlanEnvelope(options.overrides, options.quick,
+                                         options.trials > 0 ? options.trials : kEnvelopeTrials);
   const fs::path out_dir = PrepareExperimentDir(experiment, options);
   const config::WalkConfig& base_config = plan.base;
   const std::vector<sim::WalkJob>& jobs = plan.jobs;
@@ -363,6 +364,7 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
   manifest["overrides"] = options.overrides;
   manifest["quick"] = options.quick;
   manifest["hold_s"] = plan.hold_s;
+  manifest["trials_per_level"] = plan.trials;
   manifest["acceleration_limit_mps2"] = base_config.envelope.acceleration_mps2;
   manifest["yaw_acceleration_limit_radps2"] = base_config.envelope.yaw_acceleration_radps2;
   manifest["directions"] = nlohmann::json::array();
@@ -380,6 +382,8 @@ int RunEnvelope(const Experiment& experiment, const ExperimentOptions& options) 
     manifest["runs"].push_back(
         {{"direction", plan.directions[run.direction_index].name},
          {"level", run.level},
+         {"trial", run.trial},
+         {"command_start_s", run.command.t_s},
          {"cmd_vx_mps", run.command.vx_mps},
          {"cmd_vy_mps", run.command.vy_mps},
          {"cmd_yaw_rate_radps", run.command.yaw_rate_radps},
@@ -427,6 +431,9 @@ int RunExperimentCommand(const ExperimentOptions& options) {
   if (experiment.name == "terrain") return RunTerrain(experiment, options);
   if (options.quick) {
     throw InputError("experiment: --quick is only for 'robustness', 'envelope' and 'terrain'");
+  }
+  if (options.trials != 0) {
+    throw InputError("experiment: --trials is only for 'envelope' and 'terrain'");
   }
   const fs::path config_path = DataDir() / "configs" / "experiments" / (experiment.name + ".yaml");
   if (!fs::is_regular_file(config_path)) {
@@ -516,7 +523,11 @@ void RegisterExperimentCommand(CLI::App& app) {
                     "robustness, envelope and terrain only: a short version (robustness: 1 trial "
                     "at 5 and 30 N*s, 12 s cases; envelope: the first level of each direction, "
                     "held 4 s; terrain: 1 seed per case, 12 s)");
-  command->add_option("--trials", options->trials, "terrain: seeds per case (default 20)")
+  command
+      ->add_option("--trials", options->trials,
+                   "terrain: seeds per case (default " + std::to_string(kTerrainTrials) +
+                       "); envelope: walks per level, from starts spread over a step (default " +
+                       std::to_string(kEnvelopeTrials) + ")")
       ->check(CLI::Range(1, 1000));
   command
       ->add_option(

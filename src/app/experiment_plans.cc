@@ -142,32 +142,37 @@ RobustnessPlan PlanRobustness(const std::vector<std::string>& overrides, bool qu
   return plan;
 }
 
-EnvelopePlan PlanEnvelope(const std::vector<std::string>& overrides, bool quick) {
+EnvelopePlan PlanEnvelope(const std::vector<std::string>& overrides, bool quick, int trials) {
+  if (trials < 1) throw InputError("--trials " + std::to_string(trials) + ": expected at least 1");
   EnvelopePlan plan;
   plan.base = LoadExperimentConfig((ExperimentConfigDir() / "envelope.yaml").string(), overrides);
   plan.hold_s = quick ? 4.0 : 20.0;
+  plan.trials = quick ? 1 : trials;
   plan.directions = EnvelopeDirections(quick);
   const double start_s = plan.base.gait.stand_s + plan.base.gait.step_in_place_s;
   for (std::size_t d = 0; d < plan.directions.size(); ++d) {
     const EnvelopeDirection& direction = plan.directions[d];
     for (double level : direction.levels) {
-      config::CommandSegment command;
-      command.t_s = start_s;
-      command.vx_mps = direction.base.vx_mps + level * direction.unit.vx_mps;
-      command.vy_mps = direction.base.vy_mps + level * direction.unit.vy_mps;
-      command.yaw_rate_radps =
-          direction.base.yaw_rate_radps + level * direction.unit.yaw_rate_radps;
-      config::WalkConfig walk_config = plan.base;
-      walk_config.command = {config::CommandSegment{}, command};
-      const double ramp_s = std::max(
-          {std::abs(command.vx_mps) / walk_config.envelope.acceleration_mps2,
-           std::abs(command.vy_mps) / walk_config.envelope.acceleration_mps2,
-           std::abs(command.yaw_rate_radps) / walk_config.envelope.yaw_acceleration_radps2});
-      walk_config.sim.duration_s = start_s + ramp_s + plan.hold_s;
-      walk_config.sim.stop_at_end_s = 0.0;
-      config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
-      plan.jobs.push_back({walk_config, walk_config});
-      plan.runs.push_back({d, level, command});
+      for (int trial = 0; trial < plan.trials; ++trial) {
+        config::CommandSegment command;
+        command.t_s = start_s + plan.base.gait.step_time_s * trial / plan.trials;
+        command.vx_mps = direction.base.vx_mps + level * direction.unit.vx_mps;
+        command.vy_mps = direction.base.vy_mps + level * direction.unit.vy_mps;
+        command.yaw_rate_radps =
+            direction.base.yaw_rate_radps + level * direction.unit.yaw_rate_radps;
+        config::WalkConfig walk_config = plan.base;
+        walk_config.command = {config::CommandSegment{}, command};
+        walk_config.sim.seed = plan.base.sim.seed + static_cast<std::uint64_t>(trial);
+        const double ramp_s = std::max(
+            {std::abs(command.vx_mps) / walk_config.envelope.acceleration_mps2,
+             std::abs(command.vy_mps) / walk_config.envelope.acceleration_mps2,
+             std::abs(command.yaw_rate_radps) / walk_config.envelope.yaw_acceleration_radps2});
+        walk_config.sim.duration_s = command.t_s + ramp_s + plan.hold_s;
+        walk_config.sim.stop_at_end_s = 0.0;
+        config::ValidateWalkConfig(walk_config, "experiment envelope, run " + direction.name);
+        plan.jobs.push_back({walk_config, walk_config});
+        plan.runs.push_back({d, level, command, trial});
+      }
     }
   }
   return plan;

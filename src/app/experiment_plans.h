@@ -62,18 +62,23 @@ struct EnvelopeDirection {
 struct EnvelopePlan {
   config::WalkConfig base;  // envelope.yaml with the overrides
   double hold_s = 0.0;      // at the command, after the ramp
+  int trials = 1;           // walks per level
   std::vector<EnvelopeDirection> directions;
   struct Run {
     std::size_t direction_index;  // into directions
     double level;
-    config::CommandSegment command;
+    config::CommandSegment command;  // its t_s: when this trial's command starts
+    int trial;                       // 0 .. trials - 1
   };
   std::vector<Run> runs;  // one per job
   std::vector<sim::WalkJob> jobs;
 };
 
-// Per direction and level: stand, then the command from the end of stepping in place, ramped at
-// the acceleration limit and held `hold_s` (20 s; `quick`: the first level only, 4 s).
-EnvelopePlan PlanEnvelope(const std::vector<std::string>& overrides, bool quick);
+// Per direction and level, `trials` walks: stand, then the command from the end of stepping in
+// place, ramped at the acceleration limit and held `hold_s` (20 s; `quick`: the first level
+// only, 4 s, one trial). Trial k's command starts k / trials of a step later and its world is
+// seeded sim.seed + k: an edge case's outcome hangs on the gait phase the command meets.
+EnvelopePlan PlanEnvelope(const std::vector<std::string>& overrides, bool quick, int trials);
+inline constexpr int kEnvelopeTrials = 3;  // `lipwalk experiment envelope`'s default
 
 }  // namespace lipwalk::app

@@ -213,6 +213,9 @@ INSTANTIATE_TEST_SUITE_P(
         ExitCase{"UnknownName", "experiment nope", kBadInput, "'nope'"},
         ExitCase{"UnwritableOut", "experiment paper-velocity --quiet --out /proc/self", kBadInput,
                  "--out '/proc/self': cannot write in the folder"},
+        ExitCase{"TrialsForAnotherExperiment",
+                 "experiment paper-velocity --trials 2 --quiet --out {tmp}/e", kBadInput,
+                 "--trials is only for 'envelope' and 'terrain'"},
         ExitCase{"SweepUnwritableOut", "experiment envelope --quick --quiet --out /proc/self",
                  kBadInput, "--out '/proc/self': cannot write in the folder"}),
     [](const auto& info) { return std::string(info.param.name); });

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "common/data_dir.h"
+#include "common/error.h"
 
 namespace lipwalk::app {
 namespace {
@@ -59,6 +60,32 @@ TEST(ExperimentPlansTest, AUsersSceneIsNotReplaced) {
   const config::WalkConfig shipped = LoadExperimentConfig(
       (DataDir() / "configs" / "experiments" / "terrain.yaml").string(), {"robot=digit_v3"});
   EXPECT_EQ(fs::path(shipped.sim.model).filename(), "scene_terrain_digit_v3.xml");
+}
+
+// Trial k of an envelope level starts its command k / trials of a step later on sim.seed + k and
+// holds it as long; --quick is one trial.
+TEST(ExperimentPlansTest, EnvelopeTrialsStartTheCommandAcrossAStep) {
+  const EnvelopePlan plan = PlanEnvelope({}, false, 3);
+  ASSERT_EQ(plan.trials, 3);
+  ASSERT_EQ(plan.runs.size() % 3, 0u);
+  const double start_s = plan.base.gait.stand_s + plan.base.gait.step_in_place_s;
+  for (std::size_t k = 0; k < plan.runs.size(); ++k) {
+    const EnvelopePlan::Run& run = plan.runs[k];
+    const config::WalkConfig& walk = plan.jobs[k].scenario;
+    EXPECT_EQ(run.trial, static_cast<int>(k % 3));
+    EXPECT_EQ(run.level, plan.runs[k - k % 3].level);  // the trials of a level are together
+    EXPECT_NEAR(run.command.t_s, start_s + plan.base.gait.step_time_s * run.trial / 3.0, 1e-12);
+    EXPECT_EQ(walk.command.back().t_s, run.command.t_s);
+    EXPECT_EQ(walk.sim.seed, plan.base.sim.seed + static_cast<std::uint64_t>(run.trial));
+    // The same hold after the ramp, whatever the start.
+    const config::WalkConfig& first = plan.jobs[k - k % 3].scenario;
+    EXPECT_NEAR(walk.sim.duration_s - run.command.t_s,
+                first.sim.duration_s - first.command.back().t_s, 1e-12);
+  }
+  const EnvelopePlan quick = PlanEnvelope({}, true, 3);
+  EXPECT_EQ(quick.trials, 1);
+  EXPECT_EQ(quick.runs.size(), quick.directions.size());
+  EXPECT_THROW(PlanEnvelope({}, false, 0), InputError);
 }
 
 }  // namespace

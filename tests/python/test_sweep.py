@@ -8,7 +8,7 @@ import pytest
 
 import lipwalk
 from lipwalk.sweeps import walk_result
-from conftest import read_json, run_cli
+from conftest import SOURCE_DIR, read_json, run_cli
 
 distributed = pytest.importorskip("distributed")
 
@@ -89,3 +89,37 @@ def test_envelope_experiment_through_a_sweep_is_the_cli_experiment(tmp_path):
     rows = lipwalk.envelope_rows(results)
     keys = list(rows[0])
     assert [{k: r[k] for k in keys} for r in cli_runs] == rows
+
+
+def test_envelope_results_count_a_level_walked_only_when_every_trial_walked():
+    """scripts/experiment_results.py on a made-up sweep of two levels, three trials each: the
+    level where one trial fell is the first fall, not the largest walked, and the steady error
+    is the mean of the trials that walked."""
+    import importlib.util
+    spec = importlib.util.spec_from_file_location(
+        "experiment_results", os.path.join(SOURCE_DIR, "scripts", "experiment_results.py"))
+    results_module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(results_module)
+
+    def run(level, trial, fell, mean_vx):
+        return {"direction": "forward", "level": level, "trial": trial,
+                "command_start_s": 3.0 + 0.1 * trial, "cmd_vx_mps": level, "cmd_vy_mps": 0.0,
+                "cmd_yaw_rate_radps": 0.0, "fell": fell, "fall_time_s": 9.5 if fell else None,
+                "mean_vx_mps": None if fell else mean_vx, "mean_vy_mps": None if fell else 0.0,
+                "mean_yaw_rate_radps": None if fell else 0.0}
+
+    manifest = {"quick": False, "hold_s": 20.0, "trials_per_level": 3,
+                "acceleration_limit_mps2": 0.5, "yaw_acceleration_limit_radps2": 1.0,
+                "directions": [{"name": "forward", "label": "vx > 0"}],
+                "runs": [run(0.3, 2, True, None), run(0.2, 0, False, 0.21),
+                         run(0.2, 1, False, 0.23), run(0.3, 0, False, 0.31),
+                         run(0.2, 2, False, 0.22), run(0.3, 1, False, 0.33)]}
+    forward = results_module.results_envelope(manifest)["directions"]["forward"]
+    assert forward["largest_walked"]["level"] == 0.2
+    assert abs(forward["largest_walked"]["steady_error"] - 0.02) < 1e-12
+    assert forward["first_fall"] == {
+        "level": 0.3, "command": {"vx_mps": 0.3, "vy_mps": 0.0, "yaw_rate_radps": 0.0},
+        "walked": 2, "trials": 3, "fall_times_s": [9.5]}
+    (_, partial) = forward["levels"]
+    assert abs(partial["mean"]["vx_mps"] - 0.32) < 1e-12
+    assert partial["command_starts_s"] == [3.0, 3.1, 3.2]
