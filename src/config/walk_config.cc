@@ -282,6 +282,12 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   config.gait.landing_depth_m_per_mps = 0.017;
   config.gait.timing.shortening_s_per_mps = 0.02;
   config.gait.timing.backward_shortening_s_per_mps = -0.06;
+  // The command envelope is what it walked from every one of three starts in `lipwalk experiment
+  // envelope --set robot=digit_v3` (64c1d4a): forward 1.1 (kept at 1.0), backward 0.5, sideways
+  // 0.4, turning 0.5 rad/s in place and at -0.5 while walking 0.5 m/s (+0.5 walked 2 of 3).
+  config.envelope.max_backward_mps = 0.5;
+  config.envelope.max_lateral_mps = 0.4;
+  config.envelope.max_yaw_rate_radps = 0.5;
   // The estimator stays `onboard` (the WalkConfig default): its leg-load contact solves the
   // closed chains (springs and rod forces) on Digit v3 (docs/estimation.md). A landing foot
   // often carries a quarter of the weight until the old one lifts: at 0.4 the step ran to its
