@@ -73,8 +73,9 @@ config::WalkConfig LoadExperimentConfig(const std::string& path,
   for (const std::string& assignment : overrides) {
     config::ApplyOverride(walk_config, assignment, "--set " + assignment);
   }
-  if (walk_config.sim.model == shipped_model)
-    UseTheRobotsTerrainScene(walk_config);  // not the user's
+  if (walk_config.sim.model == shipped_model) {  // a scene the user named is kept
+    UseTheRobotsTerrainScene(walk_config);
+  }
   return walk_config;
 }
 

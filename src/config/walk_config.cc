@@ -275,10 +275,10 @@ WalkConfig RobotDefaults(robot::RobotKind kind) {
   // Step-timing adaptation made Digit v3 drift 0.56 m in place and fall in the long walk
   // (docs/step_timing.md): off until its gait is steadier.
   config.gait.timing.adapt = false;
-  // Speed schedules (docs/digit_v3.md, "Forward 1.2 m/s, backward 0.6"): at 1 m/s the swing foot
-  // met the ground late and the gait hopped (both feet off the ground 13 % of the time, 6 of 6
-  // walks fell); a 2 cm deeper landing and 0.28 s steps there walk it (6 of 6). Backward the
-  // shorter steps hopped (29 % at -0.6 m/s): there the steps lengthen instead.
+  // Speed schedules (docs/digit_v3.md, "Forward 1.2 m/s and the envelope ramp"): at 1 m/s the
+  // swing foot met the ground late and the gait hopped (both feet off the ground 13 % of the
+  // time, 6 of 6 walks fell); a 2 cm deeper landing and 0.28 s steps there walk it (6 of 6).
+  // Backward the shorter steps hopped (29 % at -0.6 m/s): there the steps lengthen instead.
   config.gait.landing_depth_m_per_mps = 0.017;
   config.gait.timing.shortening_s_per_mps = 0.02;
   config.gait.timing.backward_shortening_s_per_mps = -0.06;
