@@ -20,14 +20,15 @@ namespace lipwalk::control {
 using settings::Closed;
 using settings::OpenClosed;
 
-// Each step's duration: shorter at speed, and moved within a window when the footstep law would
-// otherwise ask for a step beyond its bounds (after a push). Both on by default, off on Digit v3
-// (docs/step_timing.md).
+// Each step's duration: scheduled on the speed, and moved within a window when the footstep law
+// would otherwise ask for a step beyond its bounds (after a push). Both on by default; Digit v3
+// has its own schedule and no adaptation (docs/step_timing.md).
 struct StepTimingSettings {
   bool adapt = true;
-  // A step's nominal duration, chosen at its start: gait.step_time_s - this x |applied vx|, not
-  // below min_step_time_s. 0.03 walked 1.0 and -0.9 m/s from stepping in place on 4 seeds each
-  // (0: 0.9 and -0.6; 0.05 and 0.1 fell on some: docs/step_timing.md).
+  // A step's nominal duration, chosen at its start: gait.step_time_s - this x applied vx walking
+  // forward, within [min_step_time_s, max_step_time_s]. 0.03 (both ways) walked 1.0 and -0.9 m/s
+  // from stepping in place on 4 seeds each (0: 0.9 and -0.6; 0.05 and 0.1 fell on some:
+  // docs/step_timing.md).
   double shortening_s_per_mps = 0.03;
   // The same walking backward, per m/s of -vx; negative lengthens the step: Digit v3 hopped
   // backward on short steps (both feet off the ground 29 % of the time at -0.6 m/s, T 0.29 s).
